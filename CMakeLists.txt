@@ -1,0 +1,44 @@
+# spheroid: parallel-plate compression of multicellular spheroids.
+#
+# One library (libspheroid) holds all the code; the executable `spheroid`
+# and every test link against it, so each heavy deal.II translation unit is
+# compiled once.
+cmake_minimum_required(VERSION 3.13.4)
+
+find_package(deal.II 9.4 REQUIRED
+  HINTS ${deal.II_DIR} ${DEAL_II_DIR} $ENV{DEAL_II_DIR})
+deal_ii_initialize_cached_variables()
+
+project(spheroid VERSION 0.1.0 LANGUAGES CXX)
+
+foreach(_feature P4EST TRILINOS MPI)
+  if(NOT DEAL_II_WITH_${_feature})
+    message(FATAL_ERROR "spheroid needs deal.II configured with ${_feature}.")
+  endif()
+endforeach()
+
+find_program(CCACHE_PROGRAM ccache)
+if(CCACHE_PROGRAM)
+  set(CMAKE_CXX_COMPILER_LAUNCHER "${CCACHE_PROGRAM}")
+endif()
+
+file(GLOB_RECURSE SPHEROID_SOURCES CONFIGURE_DEPENDS
+  ${CMAKE_SOURCE_DIR}/source/*.cc)
+add_library(spheroid_lib SHARED ${SPHEROID_SOURCES})
+target_include_directories(spheroid_lib PUBLIC ${CMAKE_SOURCE_DIR}/include)
+set_target_properties(spheroid_lib PROPERTIES OUTPUT_NAME spheroid)
+deal_ii_setup_target(spheroid_lib)
+
+add_executable(spheroid app/spheroid.cc)
+target_link_libraries(spheroid spheroid_lib)
+deal_ii_setup_target(spheroid)
+
+add_custom_target(indent
+  COMMAND ${CMAKE_SOURCE_DIR}/scripts/indent.sh
+  WORKING_DIRECTORY ${CMAKE_SOURCE_DIR}
+  COMMENT "Formatting all C++ files with clang-format")
+
+include(CTest)
+if(BUILD_TESTING)
+  add_subdirectory(tests)
+endif()

@@ -1,0 +1,62 @@
+#ifndef spheroid_core_physics_model_h
+#define spheroid_core_physics_model_h
+
+#include <spheroid/core/simulation_context.h>
+#include <spheroid/output/statistics_table.h>
+
+#include <string>
+
+namespace Spheroid
+{
+  /// What a model reports about one attempt at a time step.
+  struct StepStatus
+  {
+    bool         converged           = false;
+    unsigned int n_nonlinear_iterations = 0;
+    unsigned int n_linear_iterations = 0;
+    /// Short text for the screen line: the residual history, or the reason
+    /// of a failure.
+    std::string summary;
+  };
+
+  /**
+   * The interface through which the Simulator drives a physics model (the
+   * solid now, the fluid later).  The simulator owns time, mesh, statistics,
+   * output and the timer; a model owns its unknowns and history, and sees
+   * the rest only through the read-only SimulationContext.
+   */
+  template <int dim>
+  class PhysicsModel
+  {
+  public:
+    virtual ~PhysicsModel() = default;
+
+    /// Distributes DoFs and sets up the state at t = 0 on the mesh that the
+    /// simulator has made.
+    virtual void
+    setup() = 0;
+
+    /// Tries to advance the state from @p t_old to @p t_new.  The result
+    /// becomes the state only through accept_time_step(); after a failure
+    /// the simulator calls reject_time_step() and tries a shorter step.
+    virtual StepStatus
+    solve_time_step(const double t_old, const double t_new) = 0;
+
+    virtual void
+    accept_time_step() = 0;
+
+    virtual void
+    reject_time_step() = 0;
+
+    /// Adds the columns of the current state (time excluded) to the row
+    /// being built: at least height, force and volume.
+    virtual void
+    add_statistics(Output::StatisticsTable &statistics) = 0;
+
+    /// Writes the fields of the current state at time @p t.
+    virtual void
+    write_fields(const double t) = 0;
+  };
+} // namespace Spheroid
+
+#endif

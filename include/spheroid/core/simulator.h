@@ -1,0 +1,81 @@
+#ifndef spheroid_core_simulator_h
+#define spheroid_core_simulator_h
+
+#include <deal.II/base/conditional_ostream.h>
+#include <deal.II/base/parameter_handler.h>
+#include <deal.II/base/timer.h>
+#include <deal.II/distributed/tria.h>
+
+#include <spheroid/contact/plate_contact.h>
+#include <spheroid/core/material_parameters.h>
+#include <spheroid/core/physics_model.h>
+#include <spheroid/core/run_parameters.h>
+#include <spheroid/geometry/sample_geometry.h>
+#include <spheroid/loading/loading_schedule.h>
+#include <spheroid/output/field_output.h>
+#include <spheroid/output/statistics_table.h>
+
+#include <memory>
+
+namespace Spheroid
+{
+  /// The figures a user wants at the end of a run.
+  struct RunSummary
+  {
+    double peak_force           = 0; ///< [N]
+    double force_at_end_of_hold = 0; ///< [N]
+    double final_height         = 0; ///< [m]
+    double final_time           = 0; ///< [s]
+    unsigned int n_steps        = 0;
+  };
+
+  /**
+   * Owns a run: parameters, mesh, time loop with step cut-back, statistics,
+   * field output and timer; the physics sits behind PhysicsModel, chosen by
+   * the entry "Model".
+   */
+  template <int dim>
+  class Simulator
+  {
+  public:
+    /// Parses @p prm (already filled from the input file); throws with a
+    /// message naming the entry on inconsistent input.
+    Simulator(dealii::ParameterHandler &prm, const MPI_Comm mpi_communicator);
+    ~Simulator();
+
+    /// Runs the whole protocol; throws if a step fails even at the smallest
+    /// step size (the statistics written so far stay valid).
+    RunSummary
+    run();
+
+  private:
+    void
+    check_consistency() const;
+    void
+    record_statistics(const double t, const double dt, const StepStatus &);
+    void
+    print_step_line(const unsigned int step,
+                    const double       t,
+                    const double       dt,
+                    const StepStatus & status) const;
+
+    MPI_Comm                   mpi_communicator;
+    dealii::ConditionalOStream pcout;
+    dealii::TimerOutput        timer;
+    dealii::Timer              wall_clock; ///< started at construction
+
+    RunParameters                 run_parameters;
+    MaterialParameters            material;
+    Loading::LoadingSchedule      schedule;
+    Geometry::SampleGeometry<dim> geometry;
+    Contact::ContactParameters    contact;
+    Output::FieldOutput           field_output;
+
+    dealii::parallel::distributed::Triangulation<dim> triangulation;
+    std::unique_ptr<PhysicsModel<dim>>                model;
+    std::unique_ptr<Output::StatisticsTable>          statistics;
+    RunSummary                                        summary;
+  };
+} // namespace Spheroid
+
+#endif

@@ -1,0 +1,113 @@
+#ifndef spheroid_geometry_sample_geometry_h
+#define spheroid_geometry_sample_geometry_h
+
+#include <deal.II/base/parameter_handler.h>
+#include <deal.II/distributed/tria.h>
+
+#include <spheroid/contact/plate_contact.h>
+
+#include <string>
+
+namespace Spheroid
+{
+  namespace Geometry
+  {
+    enum class Shape
+    {
+      sphere,   ///< 2D: disk
+      cylinder, ///< 2D: rectangle
+      cube      ///< 2D: square
+    };
+
+    enum class Symmetry
+    {
+      full,
+      octant, ///< 1/8 in 3D, 1/4 in 2D
+      axisymmetric
+    };
+
+    /**
+     * Boundary ids of the sample mesh: the free surface (where plates may
+     * touch) and the symmetry planes x_d = 0, which get id 1 + d.
+     */
+    namespace BoundaryId
+    {
+      constexpr dealii::types::boundary_id free_surface = 0;
+      constexpr dealii::types::boundary_id
+      symmetry_plane(const unsigned int direction)
+      {
+        return 1 + direction;
+      }
+    } // namespace BoundaryId
+
+    /**
+     * The sample and where the plates are (subsection "Geometry").
+     *
+     * The sample is centred at the origin with its axis along the last
+     * coordinate (z in 3D, y in 2D).  In that frame the two plates approach
+     * symmetrically, each by half the plate approach d(t): for a quasi-static
+     * test this is the same as a fixed lower plate and an upper plate moving
+     * by d(t), and it keeps the sample centre at rest.
+     */
+    template <int dim>
+    class SampleGeometry
+    {
+    public:
+      static void
+      declare_parameters(dealii::ParameterHandler &prm);
+      void
+      parse_parameters(dealii::ParameterHandler &prm);
+
+      /// Mesh of the sample (full, or the octant/quadrant x_d >= 0), with
+      /// manifolds attached and refined as the parameters say.
+      void
+      create_sample_mesh(
+        dealii::parallel::distributed::Triangulation<dim> &tria) const;
+
+      /// The plates for a given approach @p d of the upper plate; with octant
+      /// symmetry only the upper plate (the lower one is the mirror image).
+      Contact::PlatePair
+      plates(const double approach, const bool present) const;
+
+      /// Sample height at rest [m] (2 Radius for a sphere).
+      double
+      initial_height() const;
+
+      /// Factor from the computed part of the sample to the whole sample for
+      /// volumes (8 for an octant in 3D, 4 for a quadrant in 2D).
+      double
+      volume_factor() const;
+
+      /// Same for the force on the upper plate (4 in 3D, 2 in 2D).
+      double
+      force_factor() const;
+
+      /// Height of the whole sample from the highest and the lowest
+      /// coordinate of the computed part.
+      double
+      height_from_extent(const double lowest, const double highest) const;
+
+      bool
+      is_reduced() const
+      {
+        return symmetry == Symmetry::octant;
+      }
+
+      Shape        shape             = Shape::sphere;
+      Symmetry     symmetry          = Symmetry::octant;
+      double       radius            = 110e-6;
+      double       height            = 220e-6;
+      unsigned int global_refinement = 2;
+      unsigned int contact_refinement_levels = 0;
+      double       contact_refinement_radius = 0.5;
+
+    private:
+      void
+      create_coarse_mesh(dealii::Triangulation<dim> &tria) const;
+      void
+      set_boundary_ids(dealii::Triangulation<dim> &tria) const;
+    };
+  } // namespace Geometry
+} // namespace Spheroid
+
+#endif

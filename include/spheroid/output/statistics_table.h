@@ -1,0 +1,61 @@
+#ifndef spheroid_output_statistics_table_h
+#define spheroid_output_statistics_table_h
+
+#include <deal.II/base/mpi.h>
+
+#include <string>
+#include <utility>
+#include <vector>
+
+namespace Spheroid
+{
+  namespace Output
+  {
+    /**
+     * The rows of statistics.csv: one row per accepted step, columns in the
+     * order in which the first row introduced them.  Rank 0 rewrites the whole
+     * file after every row through a temporary file and a rename, so the file
+     * on disk is always complete and valid, even if the run is killed.
+     *
+     * (deal.II's TableHandler writes no CSV, and the contract fixes CSV.)
+     */
+    class StatisticsTable
+    {
+    public:
+      StatisticsTable(const std::string &filename,
+                      const MPI_Comm     mpi_communicator);
+
+      /// Sets @p column of the row being built.
+      void
+      add_value(const std::string &column, const double value);
+
+      /// Checks that every value of the row is finite, appends it and writes
+      /// the file.  A row with a NaN or an infinity is refused with an
+      /// exception naming the column, and nothing is written.
+      void
+      finish_row();
+
+      /// Value of @p column in the last finished row.
+      double
+      last_value(const std::string &column) const;
+
+      unsigned int
+      n_rows() const
+      {
+        return rows.size();
+      }
+
+    private:
+      void
+      write() const;
+
+      std::string                                  filename;
+      MPI_Comm                                     mpi_communicator;
+      std::vector<std::string>                     columns;
+      std::vector<std::pair<std::string, double>>  current_row;
+      std::vector<std::vector<double>>             rows;
+    };
+  } // namespace Output
+} // namespace Spheroid
+
+#endif

@@ -1,0 +1,181 @@
+#ifndef spheroid_solid_solid_model_h
+#define spheroid_solid_solid_model_h
+
+#include <deal.II/base/parameter_handler.h>
+#include <deal.II/base/quadrature_lib.h>
+#include <deal.II/base/quadrature_point_data.h>
+#include <deal.II/dofs/dof_handler.h>
+#include <deal.II/fe/fe_system.h>
+#include <deal.II/fe/mapping_q.h>
+#include <deal.II/lac/affine_constraints.h>
+#include <deal.II/lac/trilinos_sparse_matrix.h>
+#include <deal.II/lac/trilinos_vector.h>
+
+#include <spheroid/core/physics_model.h>
+#include <spheroid/core/simulation_context.h>
+#include <spheroid/solid/viscoelastic_law.h>
+
+#include <memory>
+#include <string>
+#include <vector>
+
+namespace Spheroid
+{
+  namespace Solid
+  {
+    /// Settings of the solid's discretisation and solvers (subsection
+    /// "Solid solver").
+    struct SolidSolverParameters
+    {
+      static void
+      declare_parameters(dealii::ParameterHandler &prm);
+      void
+      parse_parameters(dealii::ParameterHandler &prm);
+
+      unsigned int displacement_degree   = 2;
+      double       relative_tolerance    = 1e-8;
+      double       absolute_tolerance    = 1e-11;
+      unsigned int max_newton_iterations = 15;
+      unsigned int max_line_search_steps = 5;
+      std::string  direct_solver         = "Amesos_Mumps";
+    };
+
+    /// Where a surface quadrature point first touched a plate (sticking).
+    template <int dim>
+    struct SurfacePointHistory
+    {
+      dealii::Point<dim> anchor;
+      bool               has_anchor = false;
+    };
+
+    /// History of one quadrature point; CellDataStorage needs a class.
+    template <int dim>
+    struct QuadraturePointHistory
+    {
+      ViscoelasticState<dim> state;
+    };
+
+    /// Contact and volume measures of the state last assembled.
+    struct StateMeasures
+    {
+      double force           = 0; ///< on the upper plate, computed part [N]
+      double max_penetration = 0; ///< [m]
+      double contact_area    = 0; ///< reference area in contact [m^2]
+      double volume          = 0; ///< computed part [m^3]
+      bool   valid           = true; ///< false if some J <= 0
+    };
+
+    /**
+     * The finite-strain viscoelastic solid: Taylor-Hood Q2-Q1
+     * displacement-pressure elements on the sample mesh (total Lagrangian
+     * integration with the spatial form of stress and tangent), the
+     * standard-linear-solid law of ViscoelasticLaw with history in
+     * CellDataStorage, rigid plates by penalty on the free surface, Newton with
+     * the consistent tangent and a backtracking line search, and a parallel
+     * direct solver.
+     */
+    template <int dim>
+    class SolidModel : public PhysicsModel<dim>
+    {
+    public:
+      SolidModel(const SimulationContext<dim> &context,
+                 dealii::ParameterHandler &    prm);
+
+      static void
+      declare_parameters(dealii::ParameterHandler &prm);
+
+      void
+      setup() override;
+      StepStatus
+      solve_time_step(const double t_old, const double t_new) override;
+      void
+      accept_time_step() override;
+      void
+      reject_time_step() override;
+      void
+      add_statistics(Output::StatisticsTable &statistics) override;
+      void
+      write_fields(const double t) override;
+
+    private:
+      using CellIterator =
+        typename dealii::DoFHandler<dim>::active_cell_iterator;
+      using Vector = dealii::TrilinosWrappers::MPI::Vector;
+
+      struct ScratchData;
+      struct CopyData;
+
+      // Set-up (solid_model.cc)
+      void
+      make_constraints();
+      void
+      setup_history();
+      // Assembly (solid_assembly.cc)
+      void
+      assemble(const bool with_matrix);
+      void
+      assemble_one_cell(const CellIterator &cell,
+                        ScratchData &       scratch,
+                        CopyData &          copy,
+                        const bool          with_matrix) const;
+      void
+      update_history();
+      std::vector<double>
+      cell_von_mises_stress() const;
+      // Newton (solid_model.cc)
+      double
+      residual_norm() const;
+      void
+      solve_linear_system();
+      void
+      set_solution(const Vector &owned);
+      double
+      current_height() const;
+
+      SimulationContext<dim>  context;
+      SolidSolverParameters   parameters;
+      ViscoelasticLaw<dim>    law;
+
+      dealii::FESystem<dim>        fe;
+      dealii::DoFHandler<dim>      dof_handler;
+      dealii::MappingQ<dim>        mapping;
+      dealii::QGauss<dim>          quadrature;
+      dealii::QGauss<dim - 1>      face_quadrature;
+      dealii::IndexSet             locally_owned_dofs;
+      dealii::IndexSet             locally_relevant_dofs;
+      dealii::IndexSet             pressure_dofs;
+      dealii::AffineConstraints<double> constraints;
+
+      dealii::TrilinosWrappers::SparseMatrix system_matrix;
+      Vector system_rhs;      ///< -residual (owned)
+      Vector newton_update;   ///< owned
+      Vector solution;        ///< current iterate, ghosted
+      Vector solution_owned;  ///< current iterate, owned
+      Vector old_solution;    ///< accepted state at t_n, ghosted
+      Vector older_solution;  ///< accepted state at t_{n-1}, ghosted
+
+      dealii::CellDataStorage<CellIterator, QuadraturePointHistory<dim>>
+        history;
+      dealii::CellDataStorage<CellIterator, SurfacePointHistory<dim>>
+        surface_history;
+
+      /// Owned vertical displacement DoFs with their reference height.
+      std::vector<std::pair<dealii::types::global_dof_index, double>>
+        vertical_dofs;
+
+      Contact::PlatePair plates;          ///< plates at the step's end
+      double             normal_penalty;  ///< [Pa/m]
+      double             step_length = 0; ///< dt of the step being solved
+      double             previous_step_length = 0;
+      double             previous_approach_rate = 0;
+      double             step_approach_rate     = 0;
+      StateMeasures      measures;        ///< of the last assembly
+      double             initial_volume = 0;
+      double             force_scale;     ///< G0 R^2 [N]
+      double             pressure_residual_scale; ///< G0 / R [Pa/m]
+      unsigned int       linear_iterations = 0;
+    };
+  } // namespace Solid
+} // namespace Spheroid
+
+#endif

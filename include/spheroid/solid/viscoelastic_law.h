@@ -1,0 +1,122 @@
+#ifndef spheroid_solid_viscoelastic_law_h
+#define spheroid_solid_viscoelastic_law_h
+
+#include <deal.II/base/symmetric_tensor.h>
+#include <deal.II/base/tensor.h>
+
+#include <spheroid/core/material_parameters.h>
+
+#include <vector>
+
+namespace Spheroid
+{
+  namespace Solid
+  {
+    /**
+     * Weights of the exact integral of dH/dt = (C^-1(t) - H)/tau over a step
+     * of length dt when C^-1 varies linearly in time over the step:
+     * H_new = decay H_old + weight_old C^-1_old + weight_new C^-1_new.
+     * Stable and exact for any dt/tau; see doc/solid-model.md.
+     */
+    struct ExponentialWeights
+    {
+      double decay;
+      double weight_old;
+      double weight_new;
+    };
+
+    ExponentialWeights
+    exponential_weights(const double dt, const double relaxation_time);
+
+    /// History of one quadrature point at the start of a step.
+    template <int dim>
+    struct ViscoelasticState
+    {
+      /// Reference-frame internal tensors H_i, one per Maxwell branch.
+      std::vector<dealii::SymmetricTensor<2, dim>> internal_tensors;
+      /// C^-1 at the start of the step.
+      dealii::SymmetricTensor<2, dim> inverse_right_cauchy_green;
+    };
+
+    /**
+     * The finite-strain standard linear solid of design.md, in Kirchhoff form:
+     *
+     *   tau = -J p I + G_inf (B - I) + sum_i G_i (F H_i F^T - I),
+     *   dH_i/dt = (C^-1 - H_i) / tau_i,  H_i(0) = I,
+     *
+     * with the pressure p either a Lagrange multiplier for J = 1 (nu = 0.5)
+     * or p = kappa (1 - J) (kappa = Lame's lambda from E0, nu).  At J = 1 it is
+     * the fluid law of the paper (eqs. 17-19) with beta = 0.
+     *
+     * After set_time_step(dt) the branch tensors over the step are
+     * H_i = Hhat_i + w_i C^-1 with Hhat_i fixed by the start of the step, so
+     * the stress is an explicit function of F and the spatial tangent is
+     * isotropic: 2 mu_eff I4 + p J (2 I4 - I (x) I),
+     * mu_eff = G_inf + sum_i G_i (1 - w_i).
+     */
+    template <int dim>
+    class ViscoelasticLaw
+    {
+    public:
+      explicit ViscoelasticLaw(const MaterialParameters &material);
+
+      /// The state at t = 0: H_i = I, C^-1 = I.
+      ViscoelasticState<dim>
+      initial_state() const;
+
+      /// Sets the step length used by all following stress evaluations.
+      void
+      set_time_step(const double dt);
+
+      /// Kirchhoff stress without the pressure term [Pa].
+      dealii::SymmetricTensor<2, dim>
+      kirchhoff_stress_without_pressure(
+        const dealii::Tensor<2, dim> & F,
+        const ViscoelasticState<dim> &state) const;
+
+      /// Total Kirchhoff stress tau = (above) - J p I [Pa].
+      dealii::SymmetricTensor<2, dim>
+      kirchhoff_stress(const dealii::Tensor<2, dim> & F,
+                       const double                   pressure,
+                       const ViscoelasticState<dim> &state) const;
+
+      /// mu_eff of the spatial tangent for the current step [Pa].
+      double
+      tangent_shear_modulus() const
+      {
+        return tangent_shear_modulus_;
+      }
+
+      /// The full spatial tangent (Lie derivative of tau over the rate of
+      /// deformation); assembly uses its isotropic structure directly, tests
+      /// use this.
+      dealii::SymmetricTensor<4, dim>
+      spatial_tangent(const dealii::Tensor<2, dim> &F,
+                      const double                  pressure) const;
+
+      /// The state at the end of the current step, for deformation @p F.
+      ViscoelasticState<dim>
+      updated_state(const dealii::Tensor<2, dim> & F,
+                    const ViscoelasticState<dim> &state) const;
+
+      /// Pressure constraint g(J, p) = (J - 1) + p / kappa (zero at
+      /// equilibrium); 1/kappa = 0 for nu = 0.5.
+      double
+      pressure_constraint(const double J, const double pressure) const
+      {
+        return (J - 1) + inverse_volumetric_modulus * pressure;
+      }
+
+      /// 1/kappa [1/Pa]; zero for an incompressible material.
+      double inverse_volumetric_modulus;
+
+    private:
+      double                          equilibrium_modulus;
+      std::vector<MaxwellBranch>      branches;
+      std::vector<ExponentialWeights> weights;
+      double                          tangent_shear_modulus_;
+    };
+  } // namespace Solid
+} // namespace Spheroid
+
+#endif

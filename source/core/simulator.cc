@@ -1,0 +1,269 @@
+#include <deal.II/base/mpi.h>
+
+#include <spheroid/core/simulator.h>
+#include <spheroid/solid/solid_model.h>
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <iomanip>
+#include <sstream>
+
+namespace Spheroid
+{
+  using namespace dealii;
+
+  void
+  declare_all_parameters(ParameterHandler &prm)
+  {
+    RunParameters::declare_parameters(prm);
+    Geometry::SampleGeometry<3>::declare_parameters(prm);
+    Loading::LoadingSchedule::declare_parameters(prm);
+    Contact::ContactParameters::declare_parameters(prm);
+    MaterialParameters::declare_parameters(prm);
+    Output::FieldOutput::declare_parameters(prm);
+    Solid::SolidModel<3>::declare_parameters(prm);
+  }
+
+
+
+  namespace
+  {
+    /// Creates @p directory (rank 0) and checks that it can be written to.
+    void
+    prepare_output_directory(const std::string &directory,
+                             const MPI_Comm     mpi_communicator)
+    {
+      std::string error;
+      if (Utilities::MPI::this_mpi_process(mpi_communicator) == 0)
+        {
+          std::error_code code;
+          std::filesystem::create_directories(directory, code);
+          const std::string probe = directory + "/.spheroid-write-test";
+          std::ofstream     out(probe);
+          if (code || !out)
+            error = "Output directory '" + directory +
+                    "' cannot be created or written to; choose a writable "
+                    "directory.";
+          else
+            {
+              out.close();
+              std::filesystem::remove(probe, code);
+            }
+        }
+      error = Utilities::MPI::broadcast(mpi_communicator, error, 0);
+      AssertThrow(error.empty(), ExcMessage(error));
+    }
+  } // namespace
+
+
+
+  template <int dim>
+  Simulator<dim>::Simulator(ParameterHandler &prm,
+                            const MPI_Comm    mpi_communicator)
+    : mpi_communicator(mpi_communicator)
+    , pcout(std::cout,
+            Utilities::MPI::this_mpi_process(mpi_communicator) == 0)
+    , timer(mpi_communicator,
+            pcout,
+            TimerOutput::never,
+            TimerOutput::wall_times)
+    , triangulation(mpi_communicator,
+                    Triangulation<dim>::maximum_smoothing)
+  {
+    run_parameters.parse_parameters(prm);
+    material.parse_parameters(prm);
+    schedule.parse_parameters(prm);
+    geometry.parse_parameters(prm);
+    contact.parse_parameters(prm);
+    field_output.parse_parameters(prm);
+    check_consistency();
+
+    prepare_output_directory(run_parameters.output_directory,
+                             mpi_communicator);
+    statistics = std::make_unique<Output::StatisticsTable>(
+      run_parameters.output_directory + "/statistics.csv", mpi_communicator);
+
+    const SimulationContext<dim> context{mpi_communicator,
+                                         run_parameters,
+                                         material,
+                                         schedule,
+                                         geometry,
+                                         contact,
+                                         triangulation,
+                                         field_output,
+                                         timer,
+                                         pcout};
+    if (run_parameters.model == "solid")
+      model = std::make_unique<Solid::SolidModel<dim>>(context, prm);
+    else
+      AssertThrow(false,
+                  ExcMessage("Model = fluid is not available yet; use "
+                             "Model = solid."));
+  }
+
+
+
+  template <int dim>
+  Simulator<dim>::~Simulator() = default;
+
+
+
+  template <int dim>
+  void
+  Simulator<dim>::check_consistency() const
+  {
+    const double max_approach = schedule.plate_speed * schedule.compression_time;
+    AssertThrow(max_approach < 0.95 * geometry.initial_height(),
+                ExcMessage("Loading: Plate speed * Compression time = " +
+                           std::to_string(max_approach) +
+                           " m would squeeze the sample (height " +
+                           std::to_string(geometry.initial_height()) +
+                           " m) flat; keep it below 95 % of the height."));
+    AssertThrow(run_parameters.dimension == dim, ExcInternalError());
+  }
+
+
+
+  template <int dim>
+  void
+  Simulator<dim>::record_statistics(const double      t,
+                                    const double      dt,
+                                    const StepStatus &status)
+  {
+    statistics->add_value("time", t);
+    model->add_statistics(*statistics);
+    statistics->add_value("plate_approach", schedule.plate_approach(t));
+    statistics->add_value("time_step", dt);
+    statistics->add_value("nonlinear_iterations",
+                          status.n_nonlinear_iterations);
+    statistics->add_value("linear_iterations", status.n_linear_iterations);
+    statistics->add_value("cells", triangulation.n_global_active_cells());
+    statistics->add_value("wall_time", wall_clock.wall_time());
+    statistics->finish_row();
+
+    const double force = statistics->last_value("force");
+    summary.peak_force = std::max(summary.peak_force, force);
+    const std::vector<double> boundaries = schedule.phase_boundaries();
+    const double end_of_hold = schedule.compression_time + schedule.hold_time;
+    if (std::abs(t - end_of_hold) < 1e-9 * schedule.end_time)
+      summary.force_at_end_of_hold = force;
+    summary.final_height = statistics->last_value("height");
+    summary.final_time   = t;
+  }
+
+
+
+  template <int dim>
+  void
+  Simulator<dim>::print_step_line(const unsigned int step,
+                                  const double       t,
+                                  const double       dt,
+                                  const StepStatus & status) const
+  {
+    std::ostringstream line;
+    line << "step " << std::setw(4) << step << "  t = " << std::setw(8)
+         << std::fixed << std::setprecision(3) << t << " s  dt = "
+         << std::setprecision(3) << dt << "  "
+         << Loading::LoadingSchedule::phase_name(schedule.phase(t))
+         << "  force = " << std::setprecision(3)
+         << 1e6 * statistics->last_value("force")
+         << " uN  height = " << 1e6 * statistics->last_value("height")
+         << " um  newton " << status.n_nonlinear_iterations << ": "
+         << status.summary;
+    pcout << line.str() << std::endl;
+  }
+
+
+
+  template <int dim>
+  RunSummary
+  Simulator<dim>::run()
+  {
+    {
+      TimerOutput::Scope scope(timer, "setup");
+      geometry.create_sample_mesh(triangulation);
+      model->setup();
+    }
+
+    double       t = 0;
+    unsigned int step = 0;
+    StepStatus   initial;
+    initial.converged = true;
+    initial.summary   = "initial state";
+    record_statistics(t, 0, initial);
+    print_step_line(step, t, 0, initial);
+    model->write_fields(t);
+
+    const double dt_max = run_parameters.time_step;
+    const double dt_min = dt_max / std::pow(2., run_parameters.max_cut_backs);
+    double       dt_allowed = dt_max;
+    const std::vector<double> boundaries = schedule.phase_boundaries();
+
+    while (t < schedule.end_time * (1 - 1e-12))
+      {
+        const double t_new = schedule.next_step_end(t, dt_allowed);
+        StepStatus   status;
+        try
+          {
+            status = model->solve_time_step(t, t_new);
+          }
+        catch (const std::exception &e)
+          {
+            // A failing linear solver is treated like a diverging Newton
+            // iteration: cut the step.
+            status.converged = false;
+            status.summary   = std::string("solver failure: ") + e.what();
+          }
+
+        if (!status.converged)
+          {
+            model->reject_time_step();
+            pcout << "  step to t = " << t_new << " s failed ("
+                  << status.summary.substr(0, 200) << "); cutting the step"
+                  << std::endl;
+            AssertThrow(0.5 * (t_new - t) >= dt_min * (1 - 1e-12),
+                        ExcMessage(
+                          "The step from t = " + std::to_string(t) +
+                          " s did not converge even at the smallest step " +
+                          std::to_string(dt_min) +
+                          " s; the statistics up to t = " + std::to_string(t) +
+                          " s are valid. Try a smaller Time stepping/Time "
+                          "step, a finer mesh or a smaller Contact/Penalty "
+                          "factor."));
+            dt_allowed = 0.5 * (t_new - t);
+            continue;
+          }
+
+        model->accept_time_step();
+        const double dt = t_new - t;
+        t               = t_new;
+        ++step;
+        {
+          TimerOutput::Scope scope(timer, "postprocess");
+          record_statistics(t, dt, status);
+        }
+        print_step_line(step, t, dt, status);
+
+        bool at_boundary = (t >= schedule.end_time * (1 - 1e-12));
+        for (const double b : boundaries)
+          at_boundary |= std::abs(t - b) < 1e-9 * schedule.end_time;
+        if (field_output.due(t, at_boundary))
+          {
+            TimerOutput::Scope scope(timer, "output");
+            model->write_fields(t);
+          }
+        // Grow a cut step back towards the largest one.
+        dt_allowed = std::min(dt_max, 2 * dt_allowed);
+      }
+
+    summary.n_steps = step;
+    timer.print_summary();
+    return summary;
+  }
+
+
+
+  template class Simulator<2>;
+  template class Simulator<3>;
+} // namespace Spheroid

@@ -1,0 +1,314 @@
+#include <deal.II/grid/grid_generator.h>
+#include <deal.II/grid/grid_tools.h>
+#include <deal.II/grid/manifold_lib.h>
+#include <deal.II/grid/tria.h>
+
+#include <spheroid/geometry/sample_geometry.h>
+
+#include <cmath>
+
+namespace Spheroid
+{
+  namespace Geometry
+  {
+    using namespace dealii;
+
+    namespace
+    {
+      constexpr types::manifold_id curved_surface_manifold = 0;
+      constexpr types::manifold_id interior_manifold       = 1;
+    } // namespace
+
+
+
+    template <int dim>
+    void
+    SampleGeometry<dim>::declare_parameters(ParameterHandler &prm)
+    {
+      prm.enter_subsection("Geometry");
+      prm.declare_entry("Shape",
+                        "sphere",
+                        Patterns::Selection(
+                          "sphere|cylinder|cube|disk|rectangle|square"),
+                        "Shape of the sample: sphere, cylinder (axis along "
+                        "the compression direction) or cube; in 2D the "
+                        "cross-sections disk, rectangle, square (the 3D names "
+                        "are accepted as synonyms).");
+      prm.declare_entry("Radius",
+                        "110e-6",
+                        Patterns::Double(0),
+                        "Sphere or cylinder radius, half edge of a cube [m].");
+      prm.declare_entry("Height",
+                        "220e-6",
+                        Patterns::Double(0),
+                        "Cylinder or cube height along the compression axis "
+                        "[m]; a sphere's height is 2 Radius.");
+      prm.declare_entry("Symmetry",
+                        "octant",
+                        Patterns::Selection("full|octant|axisymmetric"),
+                        "full: the whole sample; octant: 1/8 in 3D (1/4 in "
+                        "2D) with symmetry planes through the sample centre; "
+                        "axisymmetric: the r-z half-plane (Dimension = 2).");
+      prm.declare_entry("Global refinement",
+                        "2",
+                        Patterns::Integer(0, 10),
+                        "Number of uniform refinements of the coarse mesh.");
+      prm.declare_entry("Contact refinement levels",
+                        "0",
+                        Patterns::Integer(0, 10),
+                        "Extra refinements of the cells near the points where "
+                        "the plates first touch the sample.");
+      prm.declare_entry("Contact refinement radius",
+                        "0.5",
+                        Patterns::Double(0),
+                        "Size of the region refined near each first-contact "
+                        "point, as a multiple of Radius.");
+      prm.leave_subsection();
+    }
+
+
+
+    template <int dim>
+    void
+    SampleGeometry<dim>::parse_parameters(ParameterHandler &prm)
+    {
+      prm.enter_subsection("Geometry");
+      const std::string s = prm.get("Shape");
+      shape = (s == "sphere" || s == "disk") ?
+                Shape::sphere :
+                ((s == "cylinder" || s == "rectangle") ? Shape::cylinder :
+                                                          Shape::cube);
+      const std::string sym = prm.get("Symmetry");
+      symmetry = (sym == "full" ? Symmetry::full :
+                                  (sym == "octant" ? Symmetry::octant :
+                                                     Symmetry::axisymmetric));
+      radius                    = prm.get_double("Radius");
+      height                    = prm.get_double("Height");
+      global_refinement         = prm.get_integer("Global refinement");
+      contact_refinement_levels = prm.get_integer("Contact refinement levels");
+      contact_refinement_radius = prm.get_double("Contact refinement radius");
+      prm.leave_subsection();
+
+      AssertThrow(radius > 0, ExcMessage("Geometry/Radius must be positive."));
+      AssertThrow(shape == Shape::sphere || height > 0,
+                  ExcMessage("Geometry/Height must be positive."));
+      AssertThrow(symmetry != Symmetry::axisymmetric,
+                  ExcMessage("Geometry/Symmetry = axisymmetric is not "
+                             "available yet; use full or octant."));
+    }
+
+
+
+    template <int dim>
+    double
+    SampleGeometry<dim>::initial_height() const
+    {
+      return (shape == Shape::sphere ? 2 * radius : height);
+    }
+
+
+
+    template <int dim>
+    double
+    SampleGeometry<dim>::volume_factor() const
+    {
+      return is_reduced() ? std::pow(2., dim) : 1.;
+    }
+
+
+
+    template <int dim>
+    double
+    SampleGeometry<dim>::force_factor() const
+    {
+      return is_reduced() ? std::pow(2., dim - 1) : 1.;
+    }
+
+
+
+    template <int dim>
+    double
+    SampleGeometry<dim>::height_from_extent(const double lowest,
+                                            const double highest) const
+    {
+      return is_reduced() ? 2 * highest : highest - lowest;
+    }
+
+
+
+    template <int dim>
+    Contact::PlatePair
+    SampleGeometry<dim>::plates(const double approach,
+                                const bool   present) const
+    {
+      const double       half_gap = 0.5 * (initial_height() - approach);
+      Contact::PlatePair pair;
+      pair.present = present;
+      pair.upper   = {half_gap, +1};
+      if (present)
+        {
+          pair.plates.push_back(pair.upper);
+          if (!is_reduced())
+            pair.plates.push_back({-half_gap, -1});
+        }
+      return pair;
+    }
+
+
+
+    template <int dim>
+    void
+    SampleGeometry<dim>::create_coarse_mesh(Triangulation<dim> &tria) const
+    {
+      const double half_height = 0.5 * initial_height();
+      if (shape == Shape::sphere)
+        {
+          if (is_reduced())
+            GridGenerator::quarter_hyper_ball(tria, Point<dim>(), radius);
+          else
+            GridGenerator::hyper_ball(tria, Point<dim>(), radius);
+        }
+      else if (shape == Shape::cylinder && dim == 3)
+        {
+          if constexpr (dim == 3)
+            {
+              // Extrude a disk (or quarter disk) along z; layers of cells
+              // about as thick as the disk's cells are wide.
+              Triangulation<2> disk;
+              if (is_reduced())
+                GridGenerator::quarter_hyper_ball(disk, Point<2>(), radius);
+              else
+                GridGenerator::hyper_ball(disk, Point<2>(), radius);
+              const double extrusion = (is_reduced() ? half_height : height);
+              const unsigned int n_layers =
+                std::max(1, int(std::round(extrusion / (0.5 * radius))));
+              GridGenerator::extrude_triangulation(disk,
+                                                   n_layers + 1,
+                                                   extrusion,
+                                                   tria);
+              if (!is_reduced())
+                GridTools::shift(Point<3>(0, 0, -half_height), tria);
+            }
+        }
+      else
+        {
+          // Box: a cube or a 2D rectangle/square, cells about cubic.
+          Point<dim> lower, upper;
+          for (unsigned int d = 0; d < dim; ++d)
+            {
+              const double half = (d == dim - 1 ? half_height : radius);
+              lower[d]          = is_reduced() ? 0 : -half;
+              upper[d]          = half;
+            }
+          const double smallest = std::min(radius, half_height);
+          std::vector<unsigned int> repetitions(dim);
+          for (unsigned int d = 0; d < dim; ++d)
+            repetitions[d] = std::max(
+              1, int(std::round((upper[d] - lower[d]) / smallest)));
+          GridGenerator::subdivided_hyper_rectangle(tria,
+                                                    repetitions,
+                                                    lower,
+                                                    upper);
+        }
+    }
+
+
+
+    template <int dim>
+    void
+    SampleGeometry<dim>::set_boundary_ids(Triangulation<dim> &tria) const
+    {
+      const double tolerance = 1e-8 * radius;
+      for (const auto &cell : tria.active_cell_iterators())
+        for (const auto &face : cell->face_iterators())
+          if (face->at_boundary())
+            {
+              face->set_boundary_id(BoundaryId::free_surface);
+              if (is_reduced())
+                for (unsigned int d = 0; d < dim; ++d)
+                  if (std::abs(face->center()[d]) < tolerance)
+                    face->set_boundary_id(BoundaryId::symmetry_plane(d));
+            }
+    }
+
+
+
+    template <int dim>
+    void
+    SampleGeometry<dim>::create_sample_mesh(
+      parallel::distributed::Triangulation<dim> &tria) const
+    {
+      Triangulation<dim> coarse;
+      create_coarse_mesh(coarse);
+      set_boundary_ids(coarse);
+
+      // Curved parts: the sphere's surface, or the cylinder's mantle; the
+      // interior follows by transfinite interpolation.
+      const bool curved = (shape != Shape::cube);
+      if (curved)
+        {
+          coarse.set_all_manifold_ids(interior_manifold);
+          const double tolerance = 1e-6 * radius;
+          for (const auto &cell : coarse.active_cell_iterators())
+            for (const auto &face : cell->face_iterators())
+              if (face->at_boundary() &&
+                  face->boundary_id() == BoundaryId::free_surface)
+                {
+                  bool on_curve = true;
+                  for (const unsigned int v : face->vertex_indices())
+                    {
+                      Point<dim> p = face->vertex(v);
+                      if (shape == Shape::cylinder && dim == 3)
+                        p[dim - 1] = 0;
+                      on_curve &= std::abs(p.norm() - radius) < tolerance;
+                    }
+                  if (on_curve)
+                    face->set_manifold_id(curved_surface_manifold);
+                }
+        }
+      coarse.reset_all_manifolds();
+      tria.copy_triangulation(coarse);
+
+      if (curved)
+        {
+          if (shape == Shape::cylinder && dim == 3)
+            {
+              Tensor<1, dim> axis;
+              axis[dim - 1] = 1;
+              tria.set_manifold(curved_surface_manifold,
+                                CylindricalManifold<dim>(axis, Point<dim>()));
+            }
+          else
+            tria.set_manifold(curved_surface_manifold,
+                              SphericalManifold<dim>(Point<dim>()));
+          TransfiniteInterpolationManifold<dim> interior;
+          interior.initialize(tria);
+          tria.set_manifold(interior_manifold, interior);
+        }
+
+      tria.refine_global(global_refinement);
+
+      // Refine towards the points where the plates first touch the sample.
+      std::vector<Point<dim>> first_contacts(1);
+      first_contacts[0][dim - 1] = 0.5 * initial_height();
+      if (!is_reduced())
+        first_contacts.push_back(-first_contacts[0]);
+      for (unsigned int level = 0; level < contact_refinement_levels; ++level)
+        {
+          for (const auto &cell : tria.active_cell_iterators())
+            if (cell->is_locally_owned())
+              for (const Point<dim> &p : first_contacts)
+                if (cell->center().distance(p) <
+                    contact_refinement_radius * radius / (1 << level) +
+                      0.5 * cell->diameter())
+                  cell->set_refine_flag();
+          tria.execute_coarsening_and_refinement();
+        }
+    }
+
+
+
+    template class SampleGeometry<2>;
+    template class SampleGeometry<3>;
+  } // namespace Geometry
+} // namespace Spheroid

@@ -1,0 +1,107 @@
+#include <deal.II/base/exceptions.h>
+#include <deal.II/base/utilities.h>
+
+#include <spheroid/output/statistics_table.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <fstream>
+#include <iomanip>
+#include <limits>
+
+namespace Spheroid
+{
+  namespace Output
+  {
+    StatisticsTable::StatisticsTable(const std::string &filename,
+                                     const MPI_Comm     mpi_communicator)
+      : filename(filename)
+      , mpi_communicator(mpi_communicator)
+    {}
+
+
+
+    void
+    StatisticsTable::add_value(const std::string &column, const double value)
+    {
+      for (auto &entry : current_row)
+        if (entry.first == column)
+          {
+            entry.second = value;
+            return;
+          }
+      current_row.emplace_back(column, value);
+    }
+
+
+
+    void
+    StatisticsTable::finish_row()
+    {
+      for (const auto &[column, value] : current_row)
+        AssertThrow(std::isfinite(value),
+                    dealii::ExcMessage("The statistics column '" + column +
+                                       "' is not a finite number; the row is "
+                                       "not written."));
+      for (const auto &entry : current_row)
+        if (std::find(columns.begin(), columns.end(), entry.first) ==
+            columns.end())
+          columns.push_back(entry.first);
+
+      std::vector<double> row(columns.size(),
+                              std::numeric_limits<double>::quiet_NaN());
+      for (const auto &[column, value] : current_row)
+        row[std::find(columns.begin(), columns.end(), column) -
+            columns.begin()] = value;
+      rows.push_back(row);
+      current_row.clear();
+      write();
+    }
+
+
+
+    double
+    StatisticsTable::last_value(const std::string &column) const
+    {
+      const auto it = std::find(columns.begin(), columns.end(), column);
+      Assert(it != columns.end() && !rows.empty(),
+             dealii::ExcMessage("No statistics column " + column));
+      return rows.back()[it - columns.begin()];
+    }
+
+
+
+    void
+    StatisticsTable::write() const
+    {
+      if (dealii::Utilities::MPI::this_mpi_process(mpi_communicator) != 0)
+        return;
+      const std::string temporary = filename + ".tmp";
+      {
+        std::ofstream out(temporary);
+        AssertThrow(out,
+                    dealii::ExcMessage("Cannot write the statistics file " +
+                                       temporary + "."));
+        for (unsigned int c = 0; c < columns.size(); ++c)
+          out << (c ? "," : "") << columns[c];
+        out << '\n' << std::setprecision(12);
+        for (const auto &row : rows)
+          {
+            for (unsigned int c = 0; c < row.size(); ++c)
+              {
+                if (c)
+                  out << ',';
+                // A column that only later rows have stays empty before.
+                if (!std::isnan(row[c]))
+                  out << row[c];
+              }
+            out << '\n';
+          }
+      }
+      AssertThrow(std::rename(temporary.c_str(), filename.c_str()) == 0,
+                  dealii::ExcMessage("Cannot write the statistics file " +
+                                     filename + "."));
+    }
+  } // namespace Output
+} // namespace Spheroid

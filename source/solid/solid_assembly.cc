@@ -1,0 +1,439 @@
+// Assembly of the solid's Newton system and the updates of its history.
+//
+// Unknowns: displacement u (Q2) and pressure p (Q1) on the reference mesh.
+// With F = I + Grad u, J = det F, spatial shape gradients g_i = Grad N_i F^-1
+// and the Kirchhoff stress tau of ViscoelasticLaw, the residuals are
+//   R_u = int tau : grad delta_u dV  - int t_contact . delta_u dA,
+//   R_p = -int delta_p ((J - 1) + p / kappa) dV,
+// and the consistent tangent of R_u uses the isotropic spatial modulus
+// 2 (mu_eff + pJ) I4 - pJ I (x) I plus the geometric term grad du tau grad dv.
+// See doc/solid-model.md.
+
+#include <deal.II/base/work_stream.h>
+#include <deal.II/fe/fe_values.h>
+#include <deal.II/grid/filtered_iterator.h>
+
+#include <spheroid/solid/solid_model.h>
+
+#include <algorithm>
+
+namespace Spheroid
+{
+  namespace Solid
+  {
+    using namespace dealii;
+
+    template <int dim>
+    struct SolidModel<dim>::ScratchData
+    {
+      ScratchData(const Mapping<dim> &      mapping,
+                  const FiniteElement<dim> &fe,
+                  const Quadrature<dim> &   quadrature,
+                  const Quadrature<dim - 1> &face_quadrature)
+        : fe_values(mapping,
+                    fe,
+                    quadrature,
+                    update_values | update_gradients | update_JxW_values)
+        , fe_face_values(mapping,
+                         fe,
+                         face_quadrature,
+                         update_values | update_quadrature_points |
+                           update_JxW_values)
+        , displacement_gradients(quadrature.size())
+        , pressures(quadrature.size())
+        , face_displacements(face_quadrature.size())
+        , old_face_displacements(face_quadrature.size())
+        , spatial_gradients(fe.n_dofs_per_cell())
+        , shape_values(fe.n_dofs_per_cell())
+      {}
+
+      ScratchData(const ScratchData &other)
+        : ScratchData(other.fe_values.get_mapping(),
+                      other.fe_values.get_fe(),
+                      other.fe_values.get_quadrature(),
+                      other.fe_face_values.get_quadrature())
+      {}
+
+      FEValues<dim>                     fe_values;
+      FEFaceValues<dim>                 fe_face_values;
+      std::vector<Tensor<2, dim>>       displacement_gradients;
+      std::vector<double>               pressures;
+      std::vector<Tensor<1, dim>>       face_displacements;
+      std::vector<Tensor<1, dim>>       old_face_displacements;
+      std::vector<Tensor<1, dim>>       spatial_gradients;
+      std::vector<double>               shape_values;
+    };
+
+
+
+    template <int dim>
+    struct SolidModel<dim>::CopyData
+    {
+      explicit CopyData(const unsigned int dofs_per_cell)
+        : cell_matrix(dofs_per_cell, dofs_per_cell)
+        , cell_rhs(dofs_per_cell)
+        , dof_indices(dofs_per_cell)
+      {}
+
+      FullMatrix<double>                   cell_matrix;
+      dealii::Vector<double>               cell_rhs;
+      std::vector<types::global_dof_index> dof_indices;
+      StateMeasures                        measures;
+    };
+
+
+
+    template <int dim>
+    void
+    SolidModel<dim>::assemble_one_cell(const CellIterator &cell,
+                                       ScratchData &       scratch,
+                                       CopyData &          copy,
+                                       const bool          with_matrix) const
+    {
+      const FEValuesExtractors::Vector displacement(0);
+      const FEValuesExtractors::Scalar pressure(dim);
+      const unsigned int               n_dofs = fe.n_dofs_per_cell();
+
+      copy.cell_matrix = 0;
+      copy.cell_rhs    = 0;
+      copy.measures    = StateMeasures();
+      cell->get_dof_indices(copy.dof_indices);
+
+      scratch.fe_values.reinit(cell);
+      scratch.fe_values[displacement].get_function_gradients(
+        solution, scratch.displacement_gradients);
+      scratch.fe_values[pressure].get_function_values(solution,
+                                                      scratch.pressures);
+
+      const std::vector<std::shared_ptr<const QuadraturePointHistory<dim>>>
+        point_history = history.get_data(cell);
+
+      for (const unsigned int q : scratch.fe_values.quadrature_point_indices())
+        {
+          const Tensor<2, dim> F =
+            unit_symmetric_tensor<dim>() + scratch.displacement_gradients[q];
+          const double J = determinant(F);
+          if (!(J > 0))
+            {
+              copy.measures.valid = false;
+              return;
+            }
+          const Tensor<2, dim> F_inv = invert(F);
+          const double         p     = scratch.pressures[q];
+          const double         pJ    = p * J;
+          const SymmetricTensor<2, dim> tau =
+            law.kirchhoff_stress(F, p, point_history[q]->state);
+          const double mu  = law.tangent_shear_modulus();
+          const double JxW = scratch.fe_values.JxW(q);
+          copy.measures.volume += J * JxW;
+
+          for (unsigned int i = 0; i < n_dofs; ++i)
+            {
+              scratch.spatial_gradients[i] =
+                scratch.fe_values.shape_grad(i, q) * F_inv;
+              scratch.shape_values[i] = scratch.fe_values.shape_value(i, q);
+            }
+
+          const double constraint = law.pressure_constraint(J, p);
+          for (unsigned int i = 0; i < n_dofs; ++i)
+            {
+              const unsigned int ci = fe.system_to_component_index(i).first;
+              const Tensor<1, dim> &gi = scratch.spatial_gradients[i];
+              if (ci < dim)
+                copy.cell_rhs(i) -= (tau * gi)[ci] * JxW;
+              else
+                copy.cell_rhs(i) += scratch.shape_values[i] * constraint * JxW;
+
+              if (!with_matrix)
+                continue;
+              const Tensor<1, dim> tau_gi = tau * gi;
+              for (unsigned int j = 0; j <= i; ++j)
+                {
+                  const unsigned int cj =
+                    fe.system_to_component_index(j).first;
+                  const Tensor<1, dim> &gj = scratch.spatial_gradients[j];
+                  double                value;
+                  if (ci < dim && cj < dim)
+                    {
+                      value = (mu + pJ) * gi[cj] * gj[ci] - pJ * gi[ci] * gj[cj];
+                      if (ci == cj)
+                        value += (mu + pJ) * (gi * gj) + tau_gi * gj;
+                    }
+                  else if (ci < dim)
+                    value = -J * gi[ci] * scratch.shape_values[j];
+                  else if (cj < dim)
+                    value = -J * gj[cj] * scratch.shape_values[i];
+                  else
+                    value = -law.inverse_volumetric_modulus *
+                            scratch.shape_values[i] * scratch.shape_values[j];
+                  copy.cell_matrix(i, j) += value * JxW;
+                }
+            }
+        }
+      if (with_matrix)
+        for (unsigned int i = 0; i < n_dofs; ++i)
+          for (unsigned int j = i + 1; j < n_dofs; ++j)
+            copy.cell_matrix(i, j) = copy.cell_matrix(j, i);
+
+      // Rigid plates act on the free surface.
+      if (plates.plates.empty() || !cell->at_boundary())
+        return;
+      const bool sticking =
+        (context.contact.friction == Contact::Friction::sticking);
+      for (const unsigned int f : cell->face_indices())
+        if (cell->face(f)->at_boundary() &&
+            cell->face(f)->boundary_id() == Geometry::BoundaryId::free_surface)
+          {
+            scratch.fe_face_values.reinit(cell, f);
+            scratch.fe_face_values[displacement].get_function_values(
+              solution, scratch.face_displacements);
+            if (sticking)
+              scratch.fe_face_values[displacement].get_function_values(
+                old_solution, scratch.old_face_displacements);
+            const auto surface = surface_history.get_data(cell);
+            const unsigned int n_face_q = face_quadrature.size();
+
+            for (const unsigned int q :
+                 scratch.fe_face_values.quadrature_point_indices())
+              {
+                const Point<dim> X = scratch.fe_face_values.quadrature_point(q);
+                const Point<dim> x = X + scratch.face_displacements[q];
+                Point<dim>       anchor;
+                if (sticking)
+                  {
+                    const auto &point = *surface[f * n_face_q + q];
+                    anchor = point.has_anchor ?
+                               point.anchor :
+                               X + scratch.old_face_displacements[q];
+                  }
+                const double JxW = scratch.fe_face_values.JxW(q);
+                for (const Contact::RigidPlate &plate : plates.plates)
+                  {
+                    const Contact::ContactResponse<dim> response =
+                      Contact::plate_contact_response(
+                        plate, x, anchor, normal_penalty,
+                        context.contact.friction);
+                    copy.measures.max_penetration =
+                      std::max(copy.measures.max_penetration,
+                               response.penetration);
+                    if (!response.in_contact)
+                      continue;
+                    if (plate.side == plates.upper.side)
+                      {
+                        copy.measures.force +=
+                          -plate.side * response.traction[dim - 1] * JxW;
+                        copy.measures.contact_area += JxW;
+                      }
+                    for (unsigned int i = 0; i < n_dofs; ++i)
+                      {
+                        const unsigned int ci =
+                          fe.system_to_component_index(i).first;
+                        if (ci >= dim)
+                          continue;
+                        const double phi_i =
+                          scratch.fe_face_values.shape_value(i, q);
+                        copy.cell_rhs(i) += response.traction[ci] * phi_i * JxW;
+                        if (!with_matrix)
+                          continue;
+                        for (unsigned int j = 0; j < n_dofs; ++j)
+                          {
+                            const unsigned int cj =
+                              fe.system_to_component_index(j).first;
+                            if (cj >= dim || response.stiffness[ci][cj] == 0)
+                              continue;
+                            copy.cell_matrix(i, j) -=
+                              response.stiffness[ci][cj] * phi_i *
+                              scratch.fe_face_values.shape_value(j, q) * JxW;
+                          }
+                      }
+                  }
+              }
+          }
+    }
+
+
+
+    template <int dim>
+    void
+    SolidModel<dim>::assemble(const bool with_matrix)
+    {
+      dealii::TimerOutput::Scope scope(context.timer,
+                                       with_matrix ? "assemble tangent" :
+                                                     "assemble residual");
+      if (with_matrix)
+        system_matrix = 0;
+      system_rhs = 0;
+      measures   = StateMeasures();
+
+      using Iterator = FilteredIterator<CellIterator>;
+      auto worker    = [&](const CellIterator &cell,
+                        ScratchData &       scratch,
+                        CopyData &          copy) {
+        assemble_one_cell(cell, scratch, copy, with_matrix);
+      };
+      auto copier = [&](const CopyData &copy) {
+        measures.valid &= copy.measures.valid;
+        measures.force += copy.measures.force;
+        measures.contact_area += copy.measures.contact_area;
+        measures.volume += copy.measures.volume;
+        measures.max_penetration =
+          std::max(measures.max_penetration, copy.measures.max_penetration);
+        if (!copy.measures.valid)
+          return;
+        if (with_matrix)
+          constraints.distribute_local_to_global(copy.cell_matrix,
+                                                 copy.cell_rhs,
+                                                 copy.dof_indices,
+                                                 system_matrix,
+                                                 system_rhs);
+        else
+          constraints.distribute_local_to_global(copy.cell_rhs,
+                                                 copy.dof_indices,
+                                                 system_rhs);
+      };
+
+      WorkStream::run(
+        Iterator(IteratorFilters::LocallyOwnedCell(),
+                 dof_handler.begin_active()),
+        Iterator(IteratorFilters::LocallyOwnedCell(), dof_handler.end()),
+        worker,
+        copier,
+        ScratchData(mapping, fe, quadrature, face_quadrature),
+        CopyData(fe.n_dofs_per_cell()));
+
+      if (with_matrix)
+        system_matrix.compress(VectorOperation::add);
+      system_rhs.compress(VectorOperation::add);
+
+      const MPI_Comm comm = context.mpi_communicator;
+      measures.valid  = Utilities::MPI::min(measures.valid ? 1 : 0, comm) == 1;
+      measures.force  = Utilities::MPI::sum(measures.force, comm);
+      measures.volume = Utilities::MPI::sum(measures.volume, comm);
+      measures.contact_area = Utilities::MPI::sum(measures.contact_area, comm);
+      measures.max_penetration =
+        Utilities::MPI::max(measures.max_penetration, comm);
+    }
+
+
+
+    template <int dim>
+    void
+    SolidModel<dim>::update_history()
+    {
+      const FEValuesExtractors::Vector displacement(0);
+      FEValues<dim> fe_values(mapping, fe, quadrature, update_gradients);
+      FEFaceValues<dim> fe_face_values(mapping,
+                                       fe,
+                                       face_quadrature,
+                                       update_values |
+                                         update_quadrature_points);
+      std::vector<Tensor<2, dim>> gradients(quadrature.size());
+      std::vector<Tensor<1, dim>> face_u(face_quadrature.size());
+      std::vector<Tensor<1, dim>> face_u_old(face_quadrature.size());
+      const bool sticking =
+        (context.contact.friction == Contact::Friction::sticking);
+
+      for (const auto &cell : dof_handler.active_cell_iterators())
+        if (cell->is_locally_owned())
+          {
+            fe_values.reinit(cell);
+            fe_values[displacement].get_function_gradients(solution,
+                                                           gradients);
+            const auto point_history = history.get_data(cell);
+            for (const unsigned int q : fe_values.quadrature_point_indices())
+              {
+                const Tensor<2, dim> F =
+                  unit_symmetric_tensor<dim>() + gradients[q];
+                point_history[q]->state =
+                  law.updated_state(F, point_history[q]->state);
+              }
+
+            if (!sticking || !cell->at_boundary())
+              continue;
+            // A surface point in contact keeps the anchor it had, or takes
+            // its position at the start of the step; one that left the
+            // plates loses it.
+            const auto surface = surface_history.get_data(cell);
+            for (const unsigned int f : cell->face_indices())
+              if (cell->face(f)->at_boundary() &&
+                  cell->face(f)->boundary_id() ==
+                    Geometry::BoundaryId::free_surface)
+                {
+                  fe_face_values.reinit(cell, f);
+                  fe_face_values[displacement].get_function_values(solution,
+                                                                   face_u);
+                  fe_face_values[displacement].get_function_values(
+                    old_solution, face_u_old);
+                  for (const unsigned int q :
+                       fe_face_values.quadrature_point_indices())
+                    {
+                      auto &point = *surface[f * face_quadrature.size() + q];
+                      const Point<dim> X = fe_face_values.quadrature_point(q);
+                      bool in_contact = false;
+                      for (const auto &plate : plates.plates)
+                        in_contact |= plate.penetration(X + face_u[q]) > 0;
+                      if (in_contact && !point.has_anchor)
+                        point.anchor = X + face_u_old[q];
+                      point.has_anchor = in_contact;
+                    }
+                }
+          }
+    }
+
+
+
+    template <int dim>
+    std::vector<double>
+    SolidModel<dim>::cell_von_mises_stress() const
+    {
+      const FEValuesExtractors::Vector displacement(0);
+      const FEValuesExtractors::Scalar pressure(dim);
+      FEValues<dim>                    fe_values(mapping,
+                              fe,
+                              quadrature,
+                              update_values | update_gradients |
+                                update_JxW_values);
+      std::vector<Tensor<2, dim>> gradients(quadrature.size());
+      std::vector<double>         pressures(quadrature.size());
+      std::vector<double> von_mises(context.triangulation.n_active_cells(), 0);
+
+      for (const auto &cell : dof_handler.active_cell_iterators())
+        if (cell->is_locally_owned())
+          {
+            fe_values.reinit(cell);
+            fe_values[displacement].get_function_gradients(solution,
+                                                           gradients);
+            fe_values[pressure].get_function_values(solution, pressures);
+            const auto point_history = history.get_data(cell);
+            double     integral = 0, measure = 0;
+            for (const unsigned int q : fe_values.quadrature_point_indices())
+              {
+                const Tensor<2, dim> F =
+                  unit_symmetric_tensor<dim>() + gradients[q];
+                const double J = determinant(F);
+                // Cauchy stress, embedded in 3D: in plane strain the
+                // out-of-plane stress is -p (B_zz = A_zz = 1).
+                const SymmetricTensor<2, dim> sigma =
+                  law.kirchhoff_stress(F, pressures[q], point_history[q]->state) /
+                  J;
+                SymmetricTensor<2, 3> sigma_3d;
+                for (unsigned int a = 0; a < dim; ++a)
+                  for (unsigned int b = a; b < dim; ++b)
+                    sigma_3d[a][b] = sigma[a][b];
+                if (dim == 2)
+                  sigma_3d[2][2] = -pressures[q];
+                const SymmetricTensor<2, 3> s = deviator(sigma_3d);
+                integral += std::sqrt(1.5 * (s * s)) * fe_values.JxW(q);
+                measure += fe_values.JxW(q);
+              }
+            von_mises[cell->active_cell_index()] = integral / measure;
+          }
+      return von_mises;
+    }
+
+
+
+    template class SolidModel<2>;
+    template class SolidModel<3>;
+  } // namespace Solid
+} // namespace Spheroid

@@ -1,0 +1,588 @@
+// Set-up, Newton iteration, statistics and output of the solid model.
+
+#include <deal.II/base/utilities.h>
+#include <deal.II/dofs/dof_renumbering.h>
+#include <deal.II/dofs/dof_tools.h>
+#include <deal.II/fe/fe_q.h>
+#include <deal.II/lac/sparsity_tools.h>
+#include <deal.II/lac/trilinos_solver.h>
+#include <deal.II/lac/trilinos_sparsity_pattern.h>
+#include <deal.II/numerics/data_out.h>
+#include <deal.II/numerics/data_postprocessor.h>
+
+#include <spheroid/solid/solid_model.h>
+
+#include <cmath>
+#include <iomanip>
+#include <sstream>
+
+namespace Spheroid
+{
+  namespace Solid
+  {
+    using namespace dealii;
+
+    void
+    SolidSolverParameters::declare_parameters(ParameterHandler &prm)
+    {
+      prm.enter_subsection("Solid solver");
+      prm.declare_entry("Displacement degree",
+                        "2",
+                        Patterns::Integer(2, 4),
+                        "Polynomial degree of the displacement; the pressure "
+                        "is one degree lower (Taylor-Hood, inf-sup stable).");
+      prm.declare_entry("Relative tolerance",
+                        "1e-8",
+                        Patterns::Double(0, 1),
+                        "Newton stops when the residual has fallen by this "
+                        "factor ...");
+      prm.declare_entry("Absolute tolerance",
+                        "1e-11",
+                        Patterns::Double(0, 1),
+                        "... or is below this fraction of the force scale "
+                        "G0 Radius^2.");
+      prm.declare_entry("Maximum Newton iterations",
+                        "15",
+                        Patterns::Integer(1, 200),
+                        "Newton iterations before a step counts as failed and "
+                        "is cut.");
+      prm.declare_entry("Line search steps",
+                        "5",
+                        Patterns::Integer(0, 30),
+                        "Halvings of a Newton update tried when it does not "
+                        "reduce the residual.");
+      prm.declare_entry("Direct solver",
+                        "Amesos_Mumps",
+                        Patterns::Selection("Amesos_Mumps|Amesos_Klu"),
+                        "Parallel sparse direct solver (Trilinos Amesos) for "
+                        "the Newton systems.");
+      prm.leave_subsection();
+    }
+
+
+
+    void
+    SolidSolverParameters::parse_parameters(ParameterHandler &prm)
+    {
+      prm.enter_subsection("Solid solver");
+      displacement_degree   = prm.get_integer("Displacement degree");
+      relative_tolerance    = prm.get_double("Relative tolerance");
+      absolute_tolerance    = prm.get_double("Absolute tolerance");
+      max_newton_iterations = prm.get_integer("Maximum Newton iterations");
+      max_line_search_steps = prm.get_integer("Line search steps");
+      direct_solver         = prm.get("Direct solver");
+      prm.leave_subsection();
+    }
+
+
+
+    template <int dim>
+    void
+    SolidModel<dim>::declare_parameters(ParameterHandler &prm)
+    {
+      SolidSolverParameters::declare_parameters(prm);
+    }
+
+
+
+    namespace
+    {
+      SolidSolverParameters
+      parsed_solver_parameters(ParameterHandler &prm)
+      {
+        SolidSolverParameters parameters;
+        parameters.parse_parameters(prm);
+        return parameters;
+      }
+    } // namespace
+
+
+
+    template <int dim>
+    SolidModel<dim>::SolidModel(const SimulationContext<dim> &context,
+                                ParameterHandler &            prm)
+      : context(context)
+      , parameters(parsed_solver_parameters(prm))
+      , law(context.material)
+      , fe(FE_Q<dim>(parameters.displacement_degree),
+           dim,
+           FE_Q<dim>(parameters.displacement_degree - 1),
+           1)
+      , dof_handler(context.triangulation)
+      , mapping(parameters.displacement_degree)
+      , quadrature(parameters.displacement_degree + 1)
+      , face_quadrature(parameters.displacement_degree + 1)
+    {
+      const double R = context.geometry.radius;
+      force_scale = context.material.instantaneous_shear_modulus() * R * R;
+      pressure_residual_scale =
+        context.material.instantaneous_shear_modulus() / R;
+    }
+
+
+
+    template <int dim>
+    void
+    SolidModel<dim>::setup()
+    {
+      const MPI_Comm comm = context.mpi_communicator;
+      dof_handler.distribute_dofs(fe);
+      // Displacements before pressures on each rank: the component blocks
+      // stay visible in the matrix.
+      DoFRenumbering::component_wise(dof_handler);
+      locally_owned_dofs = dof_handler.locally_owned_dofs();
+      DoFTools::extract_locally_relevant_dofs(dof_handler,
+                                              locally_relevant_dofs);
+      pressure_dofs = DoFTools::extract_dofs(
+        dof_handler, fe.component_mask(FEValuesExtractors::Scalar(dim)));
+
+      make_constraints();
+
+      TrilinosWrappers::SparsityPattern sparsity(locally_owned_dofs,
+                                                 locally_owned_dofs,
+                                                 locally_relevant_dofs,
+                                                 comm);
+      DoFTools::make_sparsity_pattern(dof_handler,
+                                      sparsity,
+                                      constraints,
+                                      false,
+                                      Utilities::MPI::this_mpi_process(comm));
+      sparsity.compress();
+      system_matrix.reinit(sparsity);
+
+      system_rhs.reinit(locally_owned_dofs, comm);
+      newton_update.reinit(locally_owned_dofs, comm);
+      solution_owned.reinit(locally_owned_dofs, comm);
+      solution.reinit(locally_owned_dofs, locally_relevant_dofs, comm);
+      old_solution.reinit(locally_owned_dofs, locally_relevant_dofs, comm);
+      older_solution.reinit(locally_owned_dofs, locally_relevant_dofs, comm);
+
+      setup_history();
+
+      // Reference heights of the vertical displacement DoFs, for the height.
+      std::map<types::global_dof_index, Point<dim>> support_points;
+      DoFTools::map_dofs_to_support_points(
+        mapping,
+        dof_handler,
+        support_points,
+        fe.component_mask(FEValuesExtractors::Scalar(dim - 1)));
+      vertical_dofs.clear();
+      for (const auto &[dof, point] : support_points)
+        if (locally_owned_dofs.is_element(dof))
+          vertical_dofs.emplace_back(dof, point[dim - 1]);
+
+      // Penalty stiffness from the smallest free-surface face.
+      double h = std::numeric_limits<double>::max();
+      for (const auto &cell : dof_handler.active_cell_iterators())
+        if (cell->is_locally_owned())
+          for (const auto &face : cell->face_iterators())
+            if (face->at_boundary() &&
+                face->boundary_id() == Geometry::BoundaryId::free_surface)
+              h = std::min(h, face->diameter());
+      h              = Utilities::MPI::min(h, comm);
+      normal_penalty = context.contact.normal_penalty(
+        context.material.youngs_modulus, h);
+
+      plates = context.geometry.plates(0, true);
+      law.set_time_step(context.run.time_step);
+      assemble(false);
+      initial_volume = measures.volume;
+
+      context.pcout << "solid model: " << context.triangulation.n_global_active_cells()
+                    << " cells, " << dof_handler.n_dofs() << " DoFs ("
+                    << dof_handler.n_dofs() - pressure_dofs.size() << " + "
+                    << Utilities::MPI::sum(pressure_dofs.n_elements(), comm)
+                    << "), Q" << parameters.displacement_degree << "-Q"
+                    << parameters.displacement_degree - 1
+                    << ", plate penalty " << normal_penalty << " Pa/m"
+                    << std::endl;
+    }
+
+
+
+    template <int dim>
+    void
+    SolidModel<dim>::make_constraints()
+    {
+      constraints.clear();
+      constraints.reinit(locally_relevant_dofs);
+      DoFTools::make_hanging_node_constraints(dof_handler, constraints);
+
+      const auto constrain_component = [&](const types::global_dof_index dof) {
+        if (constraints.can_store_line(dof) &&
+            !constraints.is_constrained(dof))
+          constraints.add_line(dof);
+      };
+
+      if (context.geometry.is_reduced())
+        {
+          // Symmetry plane x_d = 0: no normal displacement.
+          for (unsigned int d = 0; d < dim; ++d)
+            {
+              const ComponentMask mask =
+                fe.component_mask(FEValuesExtractors::Scalar(d));
+              const auto dofs = DoFTools::extract_boundary_dofs(
+                dof_handler, mask, {Geometry::BoundaryId::symmetry_plane(d)});
+              for (const auto dof : dofs)
+                constrain_component(dof);
+            }
+        }
+      else
+        {
+          // The whole sample floats between frictionless plates: remove the
+          // rigid motions by constraints that the symmetric solution
+          // satisfies anyway: no horizontal motion on the axis, no vertical
+          // motion of the centre, no rotation about the axis.
+          const double tolerance = 1e-8 * context.geometry.radius;
+          unsigned int n_rigid   = 0;
+          for (unsigned int c = 0; c < dim; ++c)
+            {
+              std::map<types::global_dof_index, Point<dim>> points;
+              DoFTools::map_dofs_to_support_points(
+                mapping,
+                dof_handler,
+                points,
+                fe.component_mask(FEValuesExtractors::Scalar(c)));
+              for (const auto &[dof, x] : points)
+                {
+                  double horizontal_distance = 0;
+                  for (unsigned int d = 0; d + 1 < dim; ++d)
+                    horizontal_distance += x[d] * x[d];
+                  const bool on_axis =
+                    std::sqrt(horizontal_distance) < tolerance;
+                  const bool at_centre =
+                    on_axis && std::abs(x[dim - 1]) < tolerance;
+                  const bool on_x_axis = (dim == 3) && x[0] > tolerance &&
+                                         std::abs(x[1]) < tolerance &&
+                                         std::abs(x[dim - 1]) < tolerance;
+                  if ((c < dim - 1 && on_axis) ||
+                      (c == dim - 1 && at_centre) || (c == 1 && on_x_axis))
+                    {
+                      constrain_component(dof);
+                      ++n_rigid;
+                    }
+                }
+            }
+          AssertThrow(Utilities::MPI::sum(n_rigid,
+                                          context.mpi_communicator) > 0,
+                      ExcMessage("Geometry/Symmetry = full: the mesh has no "
+                                 "node at the sample centre to hold it in "
+                                 "place; increase Global refinement or use "
+                                 "Symmetry = octant."));
+        }
+      constraints.close();
+    }
+
+
+
+    template <int dim>
+    void
+    SolidModel<dim>::setup_history()
+    {
+      const unsigned int n_q = quadrature.size();
+      const unsigned int n_surface =
+        GeometryInfo<dim>::faces_per_cell * face_quadrature.size();
+      for (const auto &cell : dof_handler.active_cell_iterators())
+        if (cell->is_locally_owned())
+          {
+            history.initialize(cell, n_q);
+            for (const auto &point : history.get_data(cell))
+              point->state = law.initial_state();
+            if (cell->at_boundary())
+              surface_history.initialize(cell, n_surface);
+          }
+    }
+
+
+
+    template <int dim>
+    void
+    SolidModel<dim>::set_solution(const Vector &owned)
+    {
+      solution_owned = owned;
+      constraints.distribute(solution_owned);
+      solution = solution_owned;
+    }
+
+
+
+    template <int dim>
+    double
+    SolidModel<dim>::residual_norm() const
+    {
+      double displacement_part = 0, pressure_part = 0;
+      for (const auto dof : locally_owned_dofs)
+        {
+          const double r = system_rhs[dof];
+          if (pressure_dofs.is_element(dof))
+            pressure_part += r * r;
+          else
+            displacement_part += r * r;
+        }
+      const MPI_Comm comm = context.mpi_communicator;
+      displacement_part   = Utilities::MPI::sum(displacement_part, comm);
+      pressure_part       = Utilities::MPI::sum(pressure_part, comm);
+      // The pressure rows are volumes; G0/R turns them into forces.
+      return std::sqrt(displacement_part + pressure_residual_scale *
+                                             pressure_residual_scale *
+                                             pressure_part);
+    }
+
+
+
+    template <int dim>
+    void
+    SolidModel<dim>::solve_linear_system()
+    {
+      TimerOutput::Scope scope(context.timer, "linear solve");
+      SolverControl      control(1, 0);
+      TrilinosWrappers::SolverDirect::AdditionalData data(
+        false, parameters.direct_solver);
+      TrilinosWrappers::SolverDirect solver(control, data);
+      solver.solve(system_matrix, newton_update, system_rhs);
+      constraints.distribute(newton_update);
+      ++linear_iterations;
+    }
+
+
+
+    template <int dim>
+    StepStatus
+    SolidModel<dim>::solve_time_step(const double t_old, const double t_new)
+    {
+      step_length = t_new - t_old;
+      law.set_time_step(step_length);
+      const Loading::LoadingSchedule &schedule = context.schedule;
+      plates = context.geometry.plates(schedule.plate_approach(t_new),
+                                       schedule.plates_present(t_new));
+      step_approach_rate = schedule.approach_rate(t_new);
+
+      // Predictor: extrapolate the last step's motion while the plates keep
+      // their speed; otherwise start from the last state.
+      Vector start(locally_owned_dofs, context.mpi_communicator);
+      start = old_solution;
+      if (previous_step_length > 0 && plates.present &&
+          step_approach_rate == previous_approach_rate)
+        {
+          Vector older(locally_owned_dofs, context.mpi_communicator);
+          older = older_solution;
+          start.sadd(1 + step_length / previous_step_length,
+                     -step_length / previous_step_length,
+                     older);
+        }
+      set_solution(start);
+
+      StepStatus status;
+      linear_iterations = 0;
+      std::ostringstream history_line;
+      history_line << std::scientific << std::setprecision(1);
+
+      assemble(true);
+      double       residual = measures.valid ? residual_norm() : HUGE_VAL;
+      const double initial_residual = residual;
+      const double tolerance =
+        std::max(parameters.relative_tolerance * initial_residual,
+                 parameters.absolute_tolerance * force_scale);
+      history_line << "|R|/G0R^2 = " << residual / force_scale;
+
+      for (unsigned int iteration = 0;; ++iteration)
+        {
+          if (!std::isfinite(residual))
+            {
+              status.summary = "non-finite residual or inverted element";
+              return status;
+            }
+          if (residual <= tolerance)
+            break;
+          if (iteration == parameters.max_newton_iterations)
+            {
+              status.summary = "no convergence in " +
+                               std::to_string(iteration) + " iterations";
+              return status;
+            }
+
+          solve_linear_system();
+          ++status.n_nonlinear_iterations;
+
+          // Backtracking line search on the residual norm; the first trial
+          // assembles the tangent too, since it is usually accepted.
+          Vector base(solution_owned);
+          double step = 1, trial_residual = HUGE_VAL;
+          for (unsigned int ls = 0;; ++ls)
+            {
+              Vector trial(base);
+              trial.add(step, newton_update);
+              set_solution(trial);
+              assemble(ls == 0);
+              trial_residual = measures.valid ? residual_norm() : HUGE_VAL;
+              if (trial_residual < (1 - 1e-4 * step) * residual ||
+                  ls == parameters.max_line_search_steps)
+                {
+                  if (ls > 0 && std::isfinite(trial_residual))
+                    assemble(true);
+                  break;
+                }
+              step *= 0.5;
+            }
+          residual = trial_residual;
+          history_line << " " << residual / initial_residual;
+          if (step < 1)
+            history_line << "(ls " << step << ")";
+        }
+
+      status.converged           = true;
+      status.n_linear_iterations = linear_iterations;
+      status.summary             = history_line.str();
+      return status;
+    }
+
+
+
+    template <int dim>
+    void
+    SolidModel<dim>::accept_time_step()
+    {
+      update_history();
+      older_solution         = old_solution;
+      old_solution           = solution;
+      previous_step_length   = step_length;
+      previous_approach_rate = step_approach_rate;
+    }
+
+
+
+    template <int dim>
+    void
+    SolidModel<dim>::reject_time_step()
+    {
+      Vector old(locally_owned_dofs, context.mpi_communicator);
+      old = old_solution;
+      set_solution(old);
+    }
+
+
+
+    template <int dim>
+    double
+    SolidModel<dim>::current_height() const
+    {
+      double lowest = std::numeric_limits<double>::max();
+      double highest = -std::numeric_limits<double>::max();
+      for (const auto &[dof, z] : vertical_dofs)
+        {
+          const double current = z + solution_owned[dof];
+          lowest               = std::min(lowest, current);
+          highest              = std::max(highest, current);
+        }
+      lowest  = Utilities::MPI::min(lowest, context.mpi_communicator);
+      highest = Utilities::MPI::max(highest, context.mpi_communicator);
+      return context.geometry.height_from_extent(lowest, highest);
+    }
+
+
+
+    template <int dim>
+    void
+    SolidModel<dim>::add_statistics(Output::StatisticsTable &statistics)
+    {
+      const Geometry::SampleGeometry<dim> &geometry = context.geometry;
+      statistics.add_value("height", current_height());
+      statistics.add_value("force", measures.force * geometry.force_factor());
+      statistics.add_value("volume", measures.volume * geometry.volume_factor());
+      statistics.add_value("volume_change",
+                           measures.volume / initial_volume - 1);
+      statistics.add_value("max_penetration", measures.max_penetration);
+      statistics.add_value("contact_area",
+                           measures.contact_area * geometry.force_factor());
+      statistics.add_value("dofs", dof_handler.n_dofs());
+    }
+
+
+
+    namespace
+    {
+      /// Penalty pressure of the plates at the output points: it lives on
+      /// the surface (inside the sample it is zero but where an element
+      /// penetrates).
+      template <int dim>
+      class ContactPressure : public DataPostprocessorScalar<dim>
+      {
+      public:
+        ContactPressure(const Contact::PlatePair &plates, const double penalty)
+          : DataPostprocessorScalar<dim>("contact_pressure",
+                                         update_values |
+                                           update_quadrature_points)
+          , plates(plates)
+          , penalty(penalty)
+        {}
+
+        void
+        evaluate_vector_field(
+          const DataPostprocessorInputs::Vector<dim> &inputs,
+          std::vector<dealii::Vector<double>> &computed) const override
+        {
+          for (unsigned int q = 0; q < inputs.evaluation_points.size(); ++q)
+            {
+              Point<dim> x = inputs.evaluation_points[q];
+              for (unsigned int d = 0; d < dim; ++d)
+                x[d] += inputs.solution_values[q][d];
+              double pressure = 0;
+              for (const auto &plate : plates.plates)
+                pressure =
+                  std::max(pressure, penalty * plate.penetration(x));
+              computed[q](0) = pressure;
+            }
+        }
+
+      private:
+        const Contact::PlatePair plates;
+        const double             penalty;
+      };
+    } // namespace
+
+
+
+    template <int dim>
+    void
+    SolidModel<dim>::write_fields(const double t)
+    {
+      if (!context.field_output.enabled)
+        return;
+      std::vector<std::string> names(dim, "displacement");
+      names.emplace_back("pressure");
+      std::vector<DataComponentInterpretation::DataComponentInterpretation>
+        interpretation(dim,
+                       DataComponentInterpretation::component_is_part_of_vector);
+      interpretation.push_back(DataComponentInterpretation::component_is_scalar);
+
+      DataOut<dim> data_out;
+      data_out.attach_dof_handler(dof_handler);
+      data_out.add_data_vector(solution,
+                               names,
+                               DataOut<dim>::type_dof_data,
+                               interpretation);
+      const ContactPressure<dim> contact_pressure(plates, normal_penalty);
+      data_out.add_data_vector(solution, contact_pressure);
+
+      const std::vector<double> q = cell_von_mises_stress();
+      dealii::Vector<float>     von_mises(q.begin(), q.end());
+      data_out.add_data_vector(von_mises, "von_mises");
+      dealii::Vector<float> subdomain(context.triangulation.n_active_cells());
+      subdomain = context.triangulation.locally_owned_subdomain();
+      data_out.add_data_vector(subdomain, "subdomain");
+
+      data_out.build_patches(mapping,
+                             context.field_output.n_subdivisions,
+                             DataOut<dim>::curved_inner_cells);
+      context.field_output.write(data_out,
+                                 t,
+                                 context.run.output_directory,
+                                 context.mpi_communicator);
+    }
+
+
+
+    template class SolidModel<2>;
+    template class SolidModel<3>;
+  } // namespace Solid
+} // namespace Spheroid
