@@ -1,1 +1,46 @@
-# placeholder, filled below
+# The test suite (ctest):
+#   unit/          pure laws and helpers: NAME.cc + NAME.output (deal.II style)
+#   verification/  whole runs against exact or independent answers: NAME.cc +
+#                  NAME.output
+#   application/   NAME.prm + NAME.output (expected statistics.csv without
+#                  its wall_time column); NAME.prm also runs on 2 ranks against
+#                  the same file
+#   bad_input/     NAME.prm whose first line says "# expect: TEXT": the run
+#                  must fail with one line on stderr that contains TEXT
+
+set(TEST_LIBRARIES spheroid_lib)
+set(TEST_TIME_LIMIT 900)
+add_subdirectory(unit)
+add_subdirectory(verification)
+
+find_program(NUMDIFF_EXECUTABLE NAMES numdiff REQUIRED)
+
+file(GLOB _application_tests ${CMAKE_CURRENT_SOURCE_DIR}/application/*.prm)
+foreach(_prm ${_application_tests})
+  get_filename_component(_name ${_prm} NAME_WE)
+  foreach(_ranks 1 2)
+    set(_test application/${_name}.mpirun=${_ranks})
+    add_test(NAME ${_test}
+      COMMAND ${CMAKE_COMMAND}
+        -DSPHEROID=$<TARGET_FILE:spheroid>
+        -DPRM=${_prm}
+        -DEXPECTED=${CMAKE_CURRENT_SOURCE_DIR}/application/${_name}.output
+        -DRANKS=${_ranks}
+        -DMPIEXEC=${DEAL_II_MPIEXEC}
+        -DNUMDIFF=${NUMDIFF_EXECUTABLE}
+        -DWORKDIR=${CMAKE_CURRENT_BINARY_DIR}/application/${_name}.mpirun=${_ranks}
+        -P ${CMAKE_CURRENT_SOURCE_DIR}/run_application_test.cmake)
+    set_tests_properties(${_test} PROPERTIES TIMEOUT 600 PROCESSORS ${_ranks})
+  endforeach()
+endforeach()
+
+file(GLOB _bad_inputs ${CMAKE_CURRENT_SOURCE_DIR}/bad_input/*.prm)
+foreach(_prm ${_bad_inputs})
+  get_filename_component(_name ${_prm} NAME_WE)
+  add_test(NAME bad_input/${_name}
+    COMMAND ${CMAKE_COMMAND}
+      -DSPHEROID=$<TARGET_FILE:spheroid>
+      -DPRM=${_prm}
+      -DWORKDIR=${CMAKE_CURRENT_BINARY_DIR}/bad_input/${_name}
+      -P ${CMAKE_CURRENT_SOURCE_DIR}/run_bad_input_test.cmake)
+endforeach()

@@ -103,5 +103,46 @@ namespace Spheroid
                   dealii::ExcMessage("Cannot write the statistics file " +
                                      filename + "."));
     }
+
+
+
+    const std::vector<double> &
+    StatisticsData::column(const std::string &name) const
+    {
+      const auto it = std::find(names.begin(), names.end(), name);
+      AssertThrow(it != names.end(),
+                  dealii::ExcMessage("The statistics have no column '" + name +
+                                     "'."));
+      return columns[it - names.begin()];
+    }
+
+
+
+    StatisticsData
+    read_statistics(const std::string &filename)
+    {
+      std::ifstream in(filename);
+      AssertThrow(in, dealii::ExcMessage("Cannot open " + filename + "."));
+      StatisticsData data;
+      std::string    line;
+      std::getline(in, line);
+      data.names = dealii::Utilities::split_string_list(line, ',');
+      data.columns.resize(data.names.size());
+      for (unsigned int line_number = 2; std::getline(in, line); ++line_number)
+        {
+          const std::vector<std::string> fields =
+            dealii::Utilities::split_string_list(line, ',');
+          AssertThrow(fields.size() == data.names.size(),
+                      dealii::ExcMessage(filename + ", line " +
+                                         std::to_string(line_number) +
+                                         ": wrong number of values."));
+          for (unsigned int c = 0; c < fields.size(); ++c)
+            data.columns[c].push_back(
+              fields[c].empty() ?
+                std::numeric_limits<double>::quiet_NaN() :
+                dealii::Utilities::string_to_double(fields[c]));
+        }
+      return data;
+    }
   } // namespace Output
 } // namespace Spheroid

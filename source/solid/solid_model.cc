@@ -114,7 +114,9 @@ namespace Spheroid
       , face_quadrature(parameters.displacement_degree + 1)
     {
       const double R = context.geometry.radius;
-      force_scale = context.material.instantaneous_shear_modulus() * R * R;
+      // Forces are per unit depth in 2D.
+      force_scale =
+        context.material.instantaneous_shear_modulus() * std::pow(R, dim - 1);
       pressure_residual_scale =
         context.material.instantaneous_shear_modulus() / R;
     }
@@ -188,10 +190,12 @@ namespace Spheroid
       assemble(false);
       initial_volume = measures.volume;
 
+      const types::global_dof_index n_pressure_dofs =
+        Utilities::MPI::sum(pressure_dofs.n_elements(), comm);
       context.pcout << "solid model: " << context.triangulation.n_global_active_cells()
                     << " cells, " << dof_handler.n_dofs() << " DoFs ("
-                    << dof_handler.n_dofs() - pressure_dofs.size() << " + "
-                    << Utilities::MPI::sum(pressure_dofs.n_elements(), comm)
+                    << dof_handler.n_dofs() - n_pressure_dofs << " + "
+                    << n_pressure_dofs
                     << "), Q" << parameters.displacement_degree << "-Q"
                     << parameters.displacement_degree - 1
                     << ", plate penalty " << normal_penalty << " Pa/m"
@@ -331,11 +335,24 @@ namespace Spheroid
 
 
     template <int dim>
+    double
+    SolidModel<dim>::displacement_update_size() const
+    {
+      double largest = 0;
+      for (const auto dof : locally_owned_dofs)
+        if (!pressure_dofs.is_element(dof))
+          largest = std::max(largest, std::abs(newton_update[dof]));
+      return Utilities::MPI::max(largest, context.mpi_communicator);
+    }
+
+
+
+    template <int dim>
     void
     SolidModel<dim>::solve_linear_system()
     {
       TimerOutput::Scope scope(context.timer, "linear solve");
-      SolverControl      control(1, 0);
+      SolverControl      control(1, 0, false, false);
       TrilinosWrappers::SolverDirect::AdditionalData data(
         false, parameters.direct_solver);
       TrilinosWrappers::SolverDirect solver(control, data);
@@ -380,6 +397,7 @@ namespace Spheroid
       assemble(true);
       double       residual = measures.valid ? residual_norm() : HUGE_VAL;
       const double initial_residual = residual;
+      double       last_update_size = HUGE_VAL;
       const double tolerance =
         std::max(parameters.relative_tolerance * initial_residual,
                  parameters.absolute_tolerance * force_scale);
@@ -392,7 +410,12 @@ namespace Spheroid
               status.summary = "non-finite residual or inverted element";
               return status;
             }
-          if (residual <= tolerance)
+          // Converged: the residual is small, or it has reached its
+          // round-off floor (which grows with the penalty stiffness) while the
+          // updates have become negligible against the sample size.
+          if (residual <= tolerance ||
+              (last_update_size < 1e-11 * context.geometry.radius &&
+               residual < 1e-5 * initial_residual))
             break;
           if (iteration == parameters.max_newton_iterations)
             {
@@ -424,7 +447,8 @@ namespace Spheroid
                 }
               step *= 0.5;
             }
-          residual = trial_residual;
+          residual         = trial_residual;
+          last_update_size = step * displacement_update_size();
           history_line << " " << residual / initial_residual;
           if (step < 1)
             history_line << "(ls " << step << ")";

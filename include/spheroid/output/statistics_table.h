@@ -55,6 +55,22 @@ namespace Spheroid
       std::vector<std::pair<std::string, double>>  current_row;
       std::vector<std::vector<double>>             rows;
     };
+
+    /// The columns of a statistics.csv file read back, for tests and reports.
+    struct StatisticsData
+    {
+      std::vector<std::string>         names;
+      std::vector<std::vector<double>> columns;
+
+      /// The column called @p name; throws if there is none.
+      const std::vector<double> &
+      column(const std::string &name) const;
+    };
+
+    /// Reads a file written by StatisticsTable; throws with the file name and
+    /// line on a malformed file.
+    StatisticsData
+    read_statistics(const std::string &filename);
   } // namespace Output
 } // namespace Spheroid
 

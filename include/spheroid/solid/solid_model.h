@@ -125,6 +125,9 @@ namespace Spheroid
       // Newton (solid_model.cc)
       double
       residual_norm() const;
+      /// Largest displacement entry of the Newton update [m].
+      double
+      displacement_update_size() const;
       void
       solve_linear_system();
       void
@@ -171,7 +174,7 @@ namespace Spheroid
       double             step_approach_rate     = 0;
       StateMeasures      measures;        ///< of the last assembly
       double             initial_volume = 0;
-      double             force_scale;     ///< G0 R^2 [N]
+      double             force_scale; ///< G0 R^(dim-1) [N, 2D: N/m]
       double             pressure_residual_scale; ///< G0 / R [Pa/m]
       unsigned int       linear_iterations = 0;
     };

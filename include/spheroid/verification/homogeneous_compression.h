@@ -1,0 +1,79 @@
+#ifndef spheroid_verification_homogeneous_compression_h
+#define spheroid_verification_homogeneous_compression_h
+
+#include <spheroid/core/material_parameters.h>
+#include <spheroid/loading/loading_schedule.h>
+
+#include <vector>
+
+namespace Spheroid
+{
+  namespace Verification
+  {
+    /// Height and plate force of the homogeneous solution at one time.
+    struct HomogeneousState
+    {
+      double time;
+      double height; ///< [m]
+      double force;  ///< on the upper plate, positive in compression [N]
+                     ///< (per unit depth [N/m] in plane strain)
+    };
+
+    /**
+     * Exact solution of an incompressible sample compressed homogeneously
+     * between frictionless plates, for the law of ViscoelasticLaw (neo-Hookean
+     * spring plus Maxwell branches with reference-frame tensors H_i), written
+     * independently of the finite element code.
+     *
+     * With vertical stretch L the deformation is F = diag(L^-1/2, L^-1/2, L)
+     * (3D, uniaxial) or diag(1/L, L) (plane strain); the branch tensors stay
+     * diagonal, dH_i/dt = (C^-1 - H_i)/tau_i, and the lateral stress vanishes,
+     * which fixes the pressure.  The vertical stress then is
+     *   3D:  G_inf (L^2 - 1/L)     + sum G_i (L^2 h_z - h_r/L),
+     *   2D:  G_inf (L^2 - 1/L^2)   + sum G_i (L^2 h_z - h_x/L^2),
+     * and the force is -stress times the current cross-section A0/L.  While
+     * the sample touches the plates L = gap/H0; when it would pull on them
+     * (or they are gone) it recovers freely with zero stress, which gives L
+     * in closed form from the h's.  The h's are integrated with classical
+     * Runge-Kutta at a step far below the relaxation times.
+     */
+    class HomogeneousCompression
+    {
+    public:
+      /// @p cross_section: A0 in 3D [m^2], the width W0 in 2D [m].
+      HomogeneousCompression(const MaterialParameters &     material,
+                             const Loading::LoadingSchedule &schedule,
+                             const bool                     plane_strain,
+                             const double                   initial_height,
+                             const double                   cross_section);
+
+      /// The solution at the given (increasing) times.
+      std::vector<HomogeneousState>
+      solve(const std::vector<double> &times,
+            const double               integration_step = 1e-3) const;
+
+    private:
+      struct Internal
+      {
+        std::vector<double> lateral;  ///< h_r (3D) or h_x (2D) per branch
+        std::vector<double> vertical; ///< h_z per branch
+      };
+
+      double
+      stretch(const double t, const Internal &h) const;
+      double
+      vertical_stress(const double L, const Internal &h) const;
+      Internal
+      rate(const double t, const Internal &h) const;
+
+      double                     equilibrium_modulus;
+      std::vector<MaxwellBranch> branches;
+      Loading::LoadingSchedule   schedule;
+      bool                       plane_strain;
+      double                     initial_height;
+      double                     cross_section;
+    };
+  } // namespace Verification
+} // namespace Spheroid
+
+#endif

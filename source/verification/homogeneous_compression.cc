@@ -1,0 +1,136 @@
+#include <spheroid/verification/homogeneous_compression.h>
+
+#include <algorithm>
+#include <cmath>
+
+namespace Spheroid
+{
+  namespace Verification
+  {
+    HomogeneousCompression::HomogeneousCompression(
+      const MaterialParameters &      material,
+      const Loading::LoadingSchedule &schedule,
+      const bool                      plane_strain,
+      const double                    initial_height,
+      const double                    cross_section)
+      : equilibrium_modulus(material.equilibrium_shear_modulus())
+      , branches(material.maxwell_branches())
+      , schedule(schedule)
+      , plane_strain(plane_strain)
+      , initial_height(initial_height)
+      , cross_section(cross_section)
+    {}
+
+
+
+    double
+    HomogeneousCompression::vertical_stress(const double    L,
+                                            const Internal &h) const
+    {
+      // Lateral stretch squared in the lateral direction: 1/L (3D), 1/L^2
+      // (plane strain).
+      const double lateral_sq = plane_strain ? 1 / (L * L) : 1 / L;
+      double       stress     = equilibrium_modulus * (L * L - lateral_sq);
+      for (unsigned int i = 0; i < branches.size(); ++i)
+        stress += branches[i].shear_modulus *
+                  (L * L * h.vertical[i] - lateral_sq * h.lateral[i]);
+      return stress;
+    }
+
+
+
+    double
+    HomogeneousCompression::stretch(const double t, const Internal &h) const
+    {
+      // Free recovery: zero vertical stress, solved in closed form.
+      double numerator = equilibrium_modulus, denominator = equilibrium_modulus;
+      for (unsigned int i = 0; i < branches.size(); ++i)
+        {
+          numerator += branches[i].shear_modulus * h.lateral[i];
+          denominator += branches[i].shear_modulus * h.vertical[i];
+        }
+      const double free_stretch =
+        std::pow(numerator / denominator, plane_strain ? 0.25 : 1. / 3.);
+      if (!schedule.plates_present(t))
+        return free_stretch;
+      const double plate_stretch =
+        (initial_height - schedule.plate_approach(t)) / initial_height;
+      // The plates push (stretch below the free one) but never pull.
+      return std::min(plate_stretch, free_stretch);
+    }
+
+
+
+    HomogeneousCompression::Internal
+    HomogeneousCompression::rate(const double t, const Internal &h) const
+    {
+      const double L = stretch(t, h);
+      // C^-1: lateral L (3D) or L^2 (2D), vertical 1/L^2.
+      const double c_lateral  = plane_strain ? L * L : L;
+      const double c_vertical = 1 / (L * L);
+      Internal     dh         = h;
+      for (unsigned int i = 0; i < branches.size(); ++i)
+        {
+          const double tau = branches[i].relaxation_time;
+          dh.lateral[i]    = (c_lateral - h.lateral[i]) / tau;
+          dh.vertical[i]   = (c_vertical - h.vertical[i]) / tau;
+        }
+      return dh;
+    }
+
+
+
+    std::vector<HomogeneousState>
+    HomogeneousCompression::solve(const std::vector<double> &times,
+                                  const double integration_step) const
+    {
+      Internal h;
+      h.lateral.assign(branches.size(), 1.);
+      h.vertical.assign(branches.size(), 1.);
+      const auto axpy = [](const Internal &x, const double a, const Internal &y) {
+        Internal z = x;
+        for (unsigned int i = 0; i < x.lateral.size(); ++i)
+          {
+            z.lateral[i] += a * y.lateral[i];
+            z.vertical[i] += a * y.vertical[i];
+          }
+        return z;
+      };
+
+      std::vector<HomogeneousState> states;
+      double                        t = 0;
+      for (const double target : times)
+        {
+          while (t < target - 1e-14)
+            {
+              // Land exactly on the phase boundaries, where the plate
+              // velocity jumps.
+              double step_end = std::min(target, t + integration_step);
+              for (const double b : schedule.phase_boundaries())
+                if (b > t + 1e-14 && b < step_end)
+                  step_end = b;
+              const double   dt = step_end - t;
+              const Internal k1 = rate(t, h);
+              const Internal k2 = rate(t + dt / 2, axpy(h, dt / 2, k1));
+              const Internal k3 = rate(t + dt / 2, axpy(h, dt / 2, k2));
+              const Internal k4 = rate(t + dt, axpy(h, dt, k3));
+              for (unsigned int i = 0; i < branches.size(); ++i)
+                {
+                  h.lateral[i] += dt / 6 *
+                                  (k1.lateral[i] + 2 * k2.lateral[i] +
+                                   2 * k3.lateral[i] + k4.lateral[i]);
+                  h.vertical[i] += dt / 6 *
+                                   (k1.vertical[i] + 2 * k2.vertical[i] +
+                                    2 * k3.vertical[i] + k4.vertical[i]);
+                }
+              t = step_end;
+            }
+          const double L = stretch(target, h);
+          states.push_back({target,
+                            L * initial_height,
+                            -vertical_stress(L, h) * cross_section / L});
+        }
+      return states;
+    }
+  } // namespace Verification
+} // namespace Spheroid

@@ -1,0 +1,57 @@
+# Runs spheroid on PRM (on RANKS ranks) in WORKDIR and compares its
+# output/statistics.csv, without the wall_time column, with EXPECTED.
+file(REMOVE_RECURSE ${WORKDIR})
+file(MAKE_DIRECTORY ${WORKDIR})
+get_filename_component(_prm_dir ${PRM} DIRECTORY)
+file(COPY ${PRM} DESTINATION ${WORKDIR})
+# Shared base files that the scene includes.
+file(GLOB _includes ${_prm_dir}/*.inc)
+if(_includes)
+  file(COPY ${_includes} DESTINATION ${WORKDIR})
+endif()
+get_filename_component(_prm_name ${PRM} NAME)
+
+set(_launcher)
+if(RANKS GREATER 1)
+  set(_launcher ${MPIEXEC} -np ${RANKS} --oversubscribe)
+endif()
+execute_process(
+  COMMAND ${_launcher} ${SPHEROID} ${_prm_name}
+  WORKING_DIRECTORY ${WORKDIR}
+  RESULT_VARIABLE _status
+  OUTPUT_FILE ${WORKDIR}/screen.log
+  ERROR_FILE ${WORKDIR}/screen.log)
+if(NOT _status EQUAL 0)
+  file(READ ${WORKDIR}/screen.log _log)
+  message(FATAL_ERROR "spheroid failed (${_status}):\n${_log}")
+endif()
+
+file(STRINGS ${WORKDIR}/output/statistics.csv _lines)
+list(GET _lines 0 _header)
+string(REPLACE "," ";" _names "${_header}")
+list(FIND _names wall_time _drop)
+set(_filtered "")
+foreach(_line ${_lines})
+  string(REPLACE "," ";" _fields "${_line}")
+  if(_drop GREATER -1)
+    list(REMOVE_AT _fields ${_drop})
+  endif()
+  string(REPLACE ";" "," _kept "${_fields}")
+  string(APPEND _filtered "${_kept}\n")
+endforeach()
+file(WRITE ${WORKDIR}/statistics.filtered.csv "${_filtered}")
+
+execute_process(
+  COMMAND ${NUMDIFF} -q -a 1e-11 -r 1e-6 -s " \t\n,"
+    ${WORKDIR}/statistics.filtered.csv ${EXPECTED}
+  RESULT_VARIABLE _differs
+  OUTPUT_VARIABLE _diff)
+if(NOT _differs EQUAL 0)
+  execute_process(
+    COMMAND ${NUMDIFF} -a 1e-11 -r 1e-6 -s " \t\n,"
+      ${WORKDIR}/statistics.filtered.csv ${EXPECTED}
+    OUTPUT_VARIABLE _diff)
+  message(FATAL_ERROR
+    "statistics differ from ${EXPECTED}:\n${_diff}\n"
+    "New output: ${WORKDIR}/statistics.filtered.csv")
+endif()

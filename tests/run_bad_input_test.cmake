@@ -1,0 +1,25 @@
+# Runs spheroid on a broken PRM: it must exit non-zero and print exactly one
+# line on stderr that contains the text after "# expect: " in the first line.
+file(REMOVE_RECURSE ${WORKDIR})
+file(MAKE_DIRECTORY ${WORKDIR})
+file(STRINGS ${PRM} _first LIMIT_COUNT 1)
+string(REGEX REPLACE "^# expect: " "" _expected "${_first}")
+execute_process(
+  COMMAND ${SPHEROID} ${PRM}
+  WORKING_DIRECTORY ${WORKDIR}
+  RESULT_VARIABLE _status
+  OUTPUT_VARIABLE _stdout
+  ERROR_VARIABLE _stderr)
+if(_status EQUAL 0)
+  message(FATAL_ERROR "spheroid accepted ${PRM}:\n${_stdout}")
+endif()
+string(STRIP "${_stderr}" _stderr)
+string(FIND "${_stderr}" "\n" _newline)
+if(NOT _newline EQUAL -1)
+  message(FATAL_ERROR "more than one line on stderr:\n${_stderr}")
+endif()
+string(FIND "${_stderr}" "${_expected}" _found)
+if(_found EQUAL -1)
+  message(FATAL_ERROR "stderr does not mention '${_expected}':\n${_stderr}")
+endif()
+message(STATUS "ok: ${_stderr}")

@@ -1,0 +1,127 @@
+// Helpers shared by the verification tests: run a scene given as .prm text
+// and compare its statistics with a reference curve.
+#ifndef spheroid_tests_verification_tools_h
+#define spheroid_tests_verification_tools_h
+
+#include <deal.II/base/logstream.h>
+#include <deal.II/base/mpi.h>
+#include <deal.II/base/parameter_handler.h>
+
+#include <spheroid/core/material_parameters.h>
+#include <spheroid/core/simulator.h>
+#include <spheroid/loading/loading_schedule.h>
+#include <spheroid/output/statistics_table.h>
+#include <spheroid/verification/homogeneous_compression.h>
+
+#include <algorithm>
+#include <cmath>
+#include <iostream>
+#include <string>
+
+namespace Testing
+{
+  using namespace dealii;
+
+  /// Parses @p prm_text (entries of the contract) into a handler that knows
+  /// every entry.
+  inline void
+  parse(ParameterHandler &prm, const std::string &prm_text)
+  {
+    Spheroid::declare_all_parameters(prm);
+    prm.parse_input_from_string(prm_text);
+  }
+
+  /// Runs the scene and returns its statistics.csv.
+  inline Spheroid::Output::StatisticsData
+  run_scene(const std::string &prm_text)
+  {
+    ParameterHandler prm;
+    parse(prm, prm_text);
+    if (prm.get_integer("Dimension") == 2)
+      Spheroid::Simulator<2>(prm, MPI_COMM_WORLD).run();
+    else
+      Spheroid::Simulator<3>(prm, MPI_COMM_WORLD).run();
+    return Spheroid::Output::read_statistics(prm.get("Output directory") +
+                                             "/statistics.csv");
+  }
+
+  /// Largest |a_i - b_i| over the rows, divided by @p scale.
+  inline double
+  max_difference(const std::vector<double> &a,
+                 const std::vector<double> &b,
+                 const double               scale)
+  {
+    AssertDimension(a.size(), b.size());
+    double difference = 0;
+    for (unsigned int i = 0; i < a.size(); ++i)
+      difference = std::max(difference, std::abs(a[i] - b[i]));
+    return difference / scale;
+  }
+
+  /// Prints "<what> below <bound>: yes|no" to deallog, and the value to the
+  /// screen (not compared), so a failure shows by how much.
+  inline void
+  check_below(const std::string &what, const double value, const double bound)
+  {
+    std::cout << "  " << what << " = " << value << " (bound " << bound << ")"
+              << std::endl;
+    deallog << what << " below " << bound << ": "
+            << (value < bound ? "yes" : "no") << std::endl;
+  }
+
+  /// Compares a homogeneous compression run with the exact solution of
+  /// Verification::HomogeneousCompression: force error relative to the peak
+  /// force, height error relative to the initial height, volume change.
+  inline void
+  check_homogeneous_run(const std::string &prm_text,
+                        const bool         plane_strain,
+                        const double       cross_section,
+                        const double       force_bound,
+                        const double       height_bound)
+  {
+    const Spheroid::Output::StatisticsData statistics = run_scene(prm_text);
+
+    ParameterHandler prm;
+    parse(prm, prm_text);
+    Spheroid::MaterialParameters material;
+    material.parse_parameters(prm);
+    Spheroid::Loading::LoadingSchedule schedule;
+    schedule.parse_parameters(prm);
+    prm.enter_subsection("Geometry");
+    const double height = prm.get_double("Height");
+    prm.leave_subsection();
+
+    const std::vector<double> &times = statistics.column("time");
+    const auto                 exact =
+      Spheroid::Verification::HomogeneousCompression(
+        material, schedule, plane_strain, height, cross_section)
+        .solve(times);
+    std::vector<double> exact_force, exact_height;
+    for (const auto &state : exact)
+      {
+        exact_force.push_back(state.force);
+        exact_height.push_back(state.height);
+      }
+    const double peak =
+      *std::max_element(exact_force.begin(), exact_force.end());
+
+    deallog << "rows: " << times.size() << ", exact peak force "
+            << std::setprecision(4) << peak << std::endl;
+    check_below("max force error / peak force",
+                max_difference(statistics.column("force"), exact_force, peak),
+                force_bound);
+    check_below("max height error / initial height",
+                max_difference(statistics.column("height"),
+                               exact_height,
+                               height),
+                height_bound);
+    const std::vector<double> &change = statistics.column("volume_change");
+    check_below("max |volume change|",
+                max_difference(change,
+                               std::vector<double>(change.size(), 0.),
+                               1.),
+                1e-3);
+  }
+} // namespace Testing
+
+#endif
