@@ -44,3 +44,12 @@ foreach(_prm ${_bad_inputs})
       -DWORKDIR=${CMAKE_CURRENT_BINARY_DIR}/bad_input/${_name}
       -P ${CMAKE_CURRENT_SOURCE_DIR}/run_bad_input_test.cmake)
 endforeach()
+
+# A parameter file that does not exist.
+add_test(NAME bad_input/missing_file
+  COMMAND ${CMAKE_COMMAND}
+    -DSPHEROID=$<TARGET_FILE:spheroid>
+    -DPRM=${CMAKE_CURRENT_BINARY_DIR}/no-such-file.prm
+    -DEXPECTED=no-such-file.prm
+    -DWORKDIR=${CMAKE_CURRENT_BINARY_DIR}/bad_input/missing_file
+    -P ${CMAKE_CURRENT_SOURCE_DIR}/run_bad_input_test.cmake)

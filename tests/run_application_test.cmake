@@ -12,6 +12,9 @@ endif()
 get_filename_component(_prm_name ${PRM} NAME)
 
 set(_launcher)
+# Open MPI refuses to start as root (containers, CI) without consent.
+set(ENV{OMPI_ALLOW_RUN_AS_ROOT} 1)
+set(ENV{OMPI_ALLOW_RUN_AS_ROOT_CONFIRM} 1)
 if(RANKS GREATER 1)
   set(_launcher ${MPIEXEC} -np ${RANKS} --oversubscribe)
 endif()

@@ -1,9 +1,14 @@
 # Runs spheroid on a broken PRM: it must exit non-zero and print exactly one
-# line on stderr that contains the text after "# expect: " in the first line.
+# line on stderr that contains the text after "# expect: " in its first line
+# (or EXPECTED, when given).
 file(REMOVE_RECURSE ${WORKDIR})
 file(MAKE_DIRECTORY ${WORKDIR})
-file(STRINGS ${PRM} _first LIMIT_COUNT 1)
-string(REGEX REPLACE "^# expect: " "" _expected "${_first}")
+if(DEFINED EXPECTED)
+  set(_expected "${EXPECTED}")
+else()
+  file(STRINGS ${PRM} _first LIMIT_COUNT 1)
+  string(REGEX REPLACE "^# expect: " "" _expected "${_first}")
+endif()
 execute_process(
   COMMAND ${SPHEROID} ${PRM}
   WORKING_DIRECTORY ${WORKDIR}

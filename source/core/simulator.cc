@@ -64,10 +64,6 @@ namespace Spheroid
     : mpi_communicator(mpi_communicator)
     , pcout(std::cout,
             Utilities::MPI::this_mpi_process(mpi_communicator) == 0)
-    , timer(mpi_communicator,
-            pcout,
-            TimerOutput::never,
-            TimerOutput::wall_times)
     , triangulation(mpi_communicator,
                     Triangulation<dim>::maximum_smoothing)
   {
@@ -84,6 +80,13 @@ namespace Spheroid
     statistics = std::make_unique<Output::StatisticsTable>(
       run_parameters.output_directory + "/statistics.csv", mpi_communicator);
 
+    AssertThrow(run_parameters.model == "solid",
+                ExcMessage("Model = fluid is not available yet; use "
+                           "Model = solid."));
+    timer = std::make_unique<TimerOutput>(mpi_communicator,
+                                          pcout,
+                                          TimerOutput::never,
+                                          TimerOutput::wall_times);
     const SimulationContext<dim> context{mpi_communicator,
                                          run_parameters,
                                          material,
@@ -92,14 +95,17 @@ namespace Spheroid
                                          contact,
                                          triangulation,
                                          field_output,
-                                         timer,
+                                         *timer,
                                          pcout};
-    if (run_parameters.model == "solid")
-      model = std::make_unique<Solid::SolidModel<dim>>(context, prm);
-    else
-      AssertThrow(false,
-                  ExcMessage("Model = fluid is not available yet; use "
-                             "Model = solid."));
+    try
+      {
+        model = std::make_unique<Solid::SolidModel<dim>>(context, prm);
+      }
+    catch (...)
+      {
+        timer.reset();
+        throw;
+      }
   }
 
 
@@ -180,8 +186,25 @@ namespace Spheroid
   RunSummary
   Simulator<dim>::run()
   {
+    try
+      {
+        return run_protocol();
+      }
+    catch (...)
+      {
+        timer.reset();
+        throw;
+      }
+  }
+
+
+
+  template <int dim>
+  RunSummary
+  Simulator<dim>::run_protocol()
+  {
     {
-      TimerOutput::Scope scope(timer, "setup");
+      TimerOutput::Scope scope(*timer, "setup");
       geometry.create_sample_mesh(triangulation);
       model->setup();
     }
@@ -240,7 +263,7 @@ namespace Spheroid
         t               = t_new;
         ++step;
         {
-          TimerOutput::Scope scope(timer, "postprocess");
+          TimerOutput::Scope scope(*timer, "postprocess");
           record_statistics(t, dt, status);
         }
         print_step_line(step, t, dt, status);
@@ -250,7 +273,7 @@ namespace Spheroid
           at_boundary |= std::abs(t - b) < 1e-9 * schedule.end_time;
         if (field_output.due(t, at_boundary))
           {
-            TimerOutput::Scope scope(timer, "output");
+            TimerOutput::Scope scope(*timer, "output");
             model->write_fields(t);
           }
         // Grow a cut step back towards the largest one.
@@ -258,7 +281,7 @@ namespace Spheroid
       }
 
     summary.n_steps = step;
-    timer.print_summary();
+    timer->print_summary();
     return summary;
   }
 

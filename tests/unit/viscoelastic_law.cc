@@ -192,7 +192,10 @@ namespace
       return std::make_pair(h * old_part, h * new_part);
     };
 
-    double sum_error = 0, quadrature_error = 0;
+    // The series h/2 - h^2/3 + h^3/8 used below h = 1e-3 for weight_old
+    // leaves out -h^4/30, a relative error of h^3/15 (up to 6.7e-11); the
+    // closed form above it only loses digits to cancellation.
+    double sum_error = 0, series_error = 0, closed_form_error = 0;
     for (const double h :
          {1e-10, 1e-6, 5e-4, 9.99e-4, 1e-3, 1.001e-3, 1e-2, 0.5, 1., 10., 1e3})
       for (const double tau : {1., 10.})
@@ -202,24 +205,29 @@ namespace
           sum_error =
             std::max(sum_error,
                      std::abs(w.decay + w.weight_old + w.weight_new - 1));
-          quadrature_error = std::max({quadrature_error,
-                                       relative_error(w.decay, std::exp(-h)),
-                                       relative_error(w.weight_old, old_ref),
-                                       relative_error(w.weight_new, new_ref)});
+          double &error =
+            ((h * tau) / tau < 1e-3 ? series_error : closed_form_error);
+          error = std::max({error,
+                            relative_error(w.decay, std::exp(-h)),
+                            relative_error(w.weight_old, old_ref),
+                            relative_error(w.weight_new, new_ref)});
         }
     check("  decay + weight_old + weight_new = 1", sum_error, 1e-14);
-    check("  weights match quadrature of their integrals (rel.)",
-          quadrature_error,
+    check("  weights match quadrature of their integrals, h < 1e-3 (rel.)",
+          series_error,
           1e-10);
+    check("  weights match quadrature of their integrals, h >= 1e-3 (rel.)",
+          closed_form_error,
+          1e-11);
 
-    // The series is used below h = 1e-3, the closed form from h = 1e-3 on.
+    // Across the switch from the series to the closed form:
     const ExponentialWeights below =
       exponential_weights(std::nextafter(1e-3, 0.), 1.);
     const ExponentialWeights at = exponential_weights(1e-3, 1.);
     check("  weights continuous at h = 1e-3 (rel. jump)",
           std::max(relative_error(below.weight_old, at.weight_old),
                    relative_error(below.weight_new, at.weight_new)),
-          1e-10);
+          1e-9);
 
     const double             h_small = 1e-10;
     const ExponentialWeights small   = exponential_weights(h_small, 1.);

@@ -49,6 +49,8 @@ namespace Spheroid
     run();
 
   private:
+    RunSummary
+    run_protocol();
     void
     check_consistency() const;
     void
@@ -61,7 +63,9 @@ namespace Spheroid
 
     MPI_Comm                   mpi_communicator;
     dealii::ConditionalOStream pcout;
-    dealii::TimerOutput        timer;
+    /// Made once the parameters are known and dropped before an exception
+    /// leaves the simulator: TimerOutput must not die during unwinding.
+    std::unique_ptr<dealii::TimerOutput> timer;
     dealii::Timer              wall_clock; ///< started at construction
 
     RunParameters                 run_parameters;
