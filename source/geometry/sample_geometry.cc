@@ -288,7 +288,8 @@ namespace Spheroid
 
       tria.refine_global(global_refinement);
 
-      // Refine towards the points where the plates first touch the sample.
+      // Refine the region around the points where the plates first touch
+      // the sample, where the contact zone grows from.
       std::vector<Point<dim>> first_contacts(1);
       first_contacts[0][dim - 1] = 0.5 * initial_height();
       if (!is_reduced())
@@ -299,7 +300,7 @@ namespace Spheroid
             if (cell->is_locally_owned())
               for (const Point<dim> &p : first_contacts)
                 if (cell->center().distance(p) <
-                    contact_refinement_radius * radius / (1 << level) +
+                    contact_refinement_radius * radius +
                       0.5 * cell->diameter())
                   cell->set_refine_flag();
           tria.execute_coarsening_and_refinement();

@@ -1,6 +1,6 @@
-// Checks Spheroid::Loading::LoadingSchedule (v = 3e-6 m/s, compression 36 s,
-// hold 60 s, end 132 s) against the protocol written out by hand in this
-// file:
+// Checks Spheroid::Loading::LoadingSchedule (plate speed v = 3e-6 m/s,
+// compression up to t_c = 36 s, hold up to t_h = 96 s, end 132 s) against the
+// protocol written out by hand in this file:
 //  - plate_approach(t) against d(t) = v t (compression), v t_c (hold) and
 //    v t_c - v (t - t_h) (slow release) resp. v t_c (instantaneous, none);
 //  - approach_rate(t) against the piecewise rate and against a backward
@@ -41,10 +41,20 @@ namespace
     return s.str();
   }
 
+  std::string
+  scientific(const double x)
+  {
+    std::ostringstream s;
+    s << std::scientific << std::setprecision(3) << x;
+    return s.str();
+  }
+
   void
   check(const std::string &what, const bool ok, const std::string &detail = "")
   {
-    deallog << what << ": " << (ok ? "yes" : "no " + detail) << std::endl;
+    deallog << what << ": "
+            << (ok ? "yes" : (detail.empty() ? "no" : "no, " + detail))
+            << std::endl;
   }
 
   std::string
@@ -123,13 +133,13 @@ namespace
       }
     check("  approach matches the protocol (abs. error < 1e-16 m)",
           approach_error < 1e-16,
-          std::to_string(approach_error));
+          "error " + scientific(approach_error));
     check("  rate matches the protocol (abs. error < 1e-18 m/s)",
           rate_error < 1e-18,
-          std::to_string(rate_error));
+          "error " + scientific(rate_error));
     check("  rate matches backward differences (abs. error < 1e-14 m/s)",
           difference_error < 1e-14,
-          std::to_string(difference_error));
+          "error " + scientific(difference_error));
     check("  no approach before t = 0",
           schedule.plate_approach(-1.) == 0 &&
             schedule.approach_rate(-1.) == 0);
@@ -207,14 +217,16 @@ namespace
           ++n_steps;
         }
     check("  no step exceeds the max step (rel. 1e-12)",
-          max_taken <= max_step * (1 + 1e-12));
+          max_taken <= max_step * (1 + 1e-12),
+          "largest step " + scientific(max_taken));
     check("  steps are equal within each phase", uniform);
 
     const unsigned int expected_steps = static_cast<unsigned int>(
       std::ceil(36 / max_step - 1e-12) + std::ceil(60 / max_step - 1e-12) +
       std::ceil(36 / max_step - 1e-12));
     check("  number of steps = sum of ceil(phase length / max step)",
-          n_steps == expected_steps);
+          n_steps == expected_steps,
+          "expected " + std::to_string(expected_steps));
     deallog << "  steps: " << n_steps << " (" << steps[0].size() << " + "
             << steps[1].size() << " + " << steps[2].size() << "), smallest "
             << rounded(min_step) << ", largest " << rounded(max_taken)

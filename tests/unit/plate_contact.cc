@@ -91,11 +91,16 @@ namespace
     for (unsigned int d = 0; d < dim - 1; ++d)
       anchor[d] = 2e-5 + 1e-5 * d;
 
-    // An open gap of 1 um, and a point exactly on the plate.
+    // A point that slid 3e-7 m (and -2e-7 m) away from its anchor.
+    Point<dim> x = anchor;
+    for (unsigned int d = 0; d < dim - 1; ++d)
+      x[d] += (d == 0 ? 3e-7 : -2e-7);
+
+    // An open gap of 1 um, and a point exactly on the plate: no force even
+    // away from the anchor.
     for (const double gap : {1e-6, 0.})
       {
-        Point<dim> x = anchor;
-        x[dim - 1]   = plate.position - side * gap;
+        x[dim - 1] = plate.position - side * gap;
         const ContactResponse<dim> r =
           plate_contact_response(plate, x, anchor, k, friction);
         check("  gap " + rounded(gap) +
@@ -105,12 +110,9 @@ namespace
                 std::abs(r.penetration + gap) < 1e-18);
       }
 
-    // A point 2e-7 m through the plate that slid away from its anchor.
+    // The same point 2e-7 m through the plate.
     const double g = 2e-7;
-    Point<dim>   x = anchor;
     x[dim - 1]     = plate.position + side * g;
-    for (unsigned int d = 0; d < dim - 1; ++d)
-      x[d] += (d == 0 ? 3e-7 : -2e-7);
     const ContactResponse<dim> r =
       plate_contact_response(plate, x, anchor, k, friction);
 
@@ -135,25 +137,25 @@ namespace
 
     // Finite differences of the energy and of the traction.  The step is
     // small against the penetration, so the point stays in contact.
-    const double   h = 1e-9;
+    const double   step = 1e-9;
     Tensor<1, dim> minus_energy_gradient;
     Tensor<2, dim> stiffness_fd;
     for (unsigned int j = 0; j < dim; ++j)
       {
         Point<dim> x_plus = x, x_minus = x;
-        x_plus[j] += h;
-        x_minus[j] -= h;
+        x_plus[j] += step;
+        x_minus[j] -= step;
         minus_energy_gradient[j] =
           -(penalty_energy(plate, x_plus, anchor, k, friction) -
             penalty_energy(plate, x_minus, anchor, k, friction)) /
-          (2 * h);
-        const Tensor<1, dim> dt =
+          (2 * step);
+        const Tensor<1, dim> traction_difference =
           (plate_contact_response(plate, x_plus, anchor, k, friction).traction -
            plate_contact_response(plate, x_minus, anchor, k, friction)
              .traction) /
-          (2 * h);
+          (2 * step);
         for (unsigned int i = 0; i < dim; ++i)
-          stiffness_fd[i][j] = dt[i];
+          stiffness_fd[i][j] = traction_difference[i];
       }
     check("  traction = -grad(penalty energy) by finite differences (rel.)",
           (r.traction - minus_energy_gradient).norm() / r.traction.norm(),

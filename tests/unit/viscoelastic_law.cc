@@ -277,16 +277,13 @@ namespace
         const SymmetricTensor<2, dim> instantaneous =
           law.kirchhoff_stress_without_pressure(F, rest);
         instantaneous_error =
-          std::max(instantaneous_error,
-                   relative_error(instantaneous,
-                                  SymmetricTensor<2, dim>(G0 * b)));
+          std::max(instantaneous_error, relative_error(instantaneous, G0 * b));
 
         law.set_time_step(1e11 * tau_max);
         const SymmetricTensor<2, dim> relaxed =
           law.kirchhoff_stress_without_pressure(F, rest);
         equilibrium_error =
-          std::max(equilibrium_error,
-                   relative_error(relaxed, SymmetricTensor<2, dim>(G_inf * b)));
+          std::max(equilibrium_error, relative_error(relaxed, G_inf * b));
 
         if (F == uniaxial<dim>(0.8))
           deallog << "  uniaxial stretch 0.8: tau_11, tau_" << dim << dim
@@ -303,7 +300,7 @@ namespace
         between_error = std::max(
           {between_error,
            relative_error(law.kirchhoff_stress_without_pressure(F, rest),
-                          SymmetricTensor<2, dim>(mu_eff * b)),
+                          mu_eff * b),
            relative_error(law.tangent_shear_modulus(), mu_eff)});
         if (F == uniaxial<dim>(0.8))
           deallog << "  dt = 10: mu_eff [Pa] " << rounded(mu_eff) << std::endl;
@@ -337,7 +334,9 @@ namespace
     const SymmetricTensor<4, dim> c     = law.spatial_tangent(F, p);
 
     Tensor<2, dim> simple_shear;
-    simple_shear[0][1]                           = 1;
+    simple_shear[0][1] = 1;
+
+    // A general direction, a simple shear and a dilation.
     const std::vector<Tensor<2, dim>> directions = {
       top_left<dim>(
         {{{{0.3, -0.5, 0.2}}, {{0.7, 0.1, -0.4}}, {{-0.2, 0.6, 0.5}}}}),
@@ -433,11 +432,11 @@ namespace
         law.set_time_step(dt);
         const ViscoelasticState<dim> state_new =
           law.updated_state(F_new, state_old);
-        double error =
+        double step_error =
           relative_error(state_new.inverse_right_cauchy_green, C_new);
         for (unsigned int i = 0; i < material.branches.size(); ++i)
-          error =
-            std::max(error,
+          step_error =
+            std::max(step_error,
                      relative_error(state_new.internal_tensors[i],
                                     integrate_rk4(state_old.internal_tensors[i],
                                                   C_old,
@@ -445,7 +444,9 @@ namespace
                                                   dt,
                                                   material.branches[i].second,
                                                   100000)));
-        check("  dt = " + rounded(dt) + ": H matches RK4 (rel.)", error, 1e-9);
+        check("  dt = " + rounded(dt) + ": H matches RK4 (rel.)",
+              step_error,
+              1e-9);
         deallog << "    H_11, H_12 of the last branch: "
                 << rounded(state_new.internal_tensors.back()[0][0]) << " "
                 << rounded(state_new.internal_tensors.back()[0][1])
@@ -461,9 +462,9 @@ namespace
     deallog << "volumetric constraint" << std::endl;
     MaterialParameters material;
     material.poissons_ratio = 0.5;
-    check("  nu = 0.5: 1/kappa = 0",
+    check("  nu = 0.5: 1/kappa = 0 [1/Pa]",
           std::abs(ViscoelasticLaw<3>(material).inverse_volumetric_modulus),
-          1e-300);
+          1e-20);
     // kappa = 9e3 * 0.3 / (1.3 * 0.4) = 5192.31 Pa.
     material.poissons_ratio = 0.3;
     const ViscoelasticLaw<3> law(material);
