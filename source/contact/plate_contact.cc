@@ -47,7 +47,7 @@ namespace Spheroid
                         "plate stays where it touched it until it leaves "
                         "the plate).");
       prm.declare_entry("Penalty factor",
-                        "100",
+                        "1000",
                         dealii::Patterns::Double(0),
                         "Dimensionless penalty: the plate stiffness is this "
                         "factor times Young's modulus over the surface mesh "

@@ -165,7 +165,10 @@ namespace Spheroid
               return target;
             // Split what is left before the boundary into equal steps rather
             // than leaving a sliver as the last one.
-            const double n_steps = std::ceil(remaining / max_step - 1e-10);
+            // (The margin is relative: round-off in t grows with the number
+            // of steps taken.)
+            const double n_steps =
+              std::ceil(remaining / max_step * (1 - 1e-10));
             return t + remaining / n_steps;
           }
       return end_time;

@@ -9,7 +9,8 @@
 //    k/2 g^2 (+ k/2 |x - anchor|_tangential^2 when sticking), by central
 //    finite differences, i.e. it pushes the point out of the plate;
 //  - the stiffness equals central finite differences of the traction in x.
-// Also ContactParameters::normal_penalty and reading the "Contact" entries.
+// Also ContactParameters::normal_penalty and reading the "Contact" entries
+// (without relying on the default penalty factor).
 
 #include <deal.II/base/logstream.h>
 #include <deal.II/base/parameter_handler.h>
@@ -83,9 +84,10 @@ namespace
 
     // Plates 100 um above and below the origin.
     const RigidPlate plate{side > 0 ? 1e-4 : -1e-4, side};
-    // A modulus of 9 kPa on a surface mesh of size 10 um.
+    // Penalty factor 100, a modulus of 9 kPa, a surface mesh of 10 um.
     ContactParameters parameters;
-    const double      k = parameters.normal_penalty(9e3, 1e-5);
+    parameters.penalty_factor = 100;
+    const double k            = parameters.normal_penalty(9e3, 1e-5);
 
     Point<dim> anchor;
     for (unsigned int d = 0; d < dim - 1; ++d)
@@ -173,9 +175,25 @@ namespace
   test_parameters()
   {
     ContactParameters parameters;
-    check("default penalty 100 E / h",
+    parameters.penalty_factor = 100;
+    check("normal_penalty = factor E / h",
           std::abs(parameters.normal_penalty(9e3, 1e-5) - 9e10) / 9e10,
           1e-14);
+
+    {
+      // The defaults of the parameter file equal those of the class.
+      ParameterHandler prm;
+      ContactParameters::declare_parameters(prm);
+      prm.parse_input_from_string("");
+      ContactParameters       parsed;
+      const ContactParameters defaults;
+      parsed.friction       = Friction::sticking;
+      parsed.penalty_factor = -1;
+      parsed.parse_parameters(prm);
+      check("default parameters equal the class defaults",
+            parsed.friction == defaults.friction &&
+              parsed.penalty_factor == defaults.penalty_factor);
+    }
 
     ParameterHandler prm;
     ContactParameters::declare_parameters(prm);
@@ -187,7 +205,7 @@ namespace
     check("parameters read",
           parameters.friction == Friction::sticking &&
             parameters.penalty_factor == 25);
-    deallog << "penalty for E = 9 kPa, h = 2e-6 m: "
+    deallog << "penalty for factor 25, E = 9 kPa, h = 2e-6 m: "
             << rounded(parameters.normal_penalty(9e3, 2e-6)) << " Pa/m"
             << std::endl;
   }

@@ -461,6 +461,7 @@ namespace
   {
     deallog << "volumetric constraint" << std::endl;
     MaterialParameters material;
+    material.youngs_modulus = 9e3;
     material.poissons_ratio = 0.5;
     check("  nu = 0.5: 1/kappa = 0 [1/Pa]",
           std::abs(ViscoelasticLaw<3>(material).inverse_volumetric_modulus),

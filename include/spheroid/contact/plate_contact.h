@@ -91,7 +91,7 @@ namespace Spheroid
       }
 
       Friction friction       = Friction::frictionless;
-      double   penalty_factor = 100;
+      double   penalty_factor = 1000;
     };
   } // namespace Contact
 } // namespace Spheroid
