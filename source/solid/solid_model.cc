@@ -6,6 +6,9 @@
 #include <deal.II/fe/fe_q.h>
 #include <deal.II/lac/sparsity_tools.h>
 #include <deal.II/lac/trilinos_solver.h>
+
+#include <Amesos.h>
+#include <Epetra_LinearProblem.h>
 #include <deal.II/lac/trilinos_sparsity_pattern.h>
 #include <deal.II/numerics/data_out.h>
 #include <deal.II/numerics/data_postprocessor.h>
@@ -352,11 +355,30 @@ namespace Spheroid
     SolidModel<dim>::solve_linear_system()
     {
       TimerOutput::Scope scope(context.timer, "linear solve");
-      SolverControl      control(1, 0, false, false);
-      TrilinosWrappers::SolverDirect::AdditionalData data(
-        false, parameters.direct_solver);
-      TrilinosWrappers::SolverDirect solver(control, data);
-      solver.solve(system_matrix, newton_update, system_rhs);
+      // The sparsity pattern never changes after set-up, so the ordering and
+      // symbolic factorisation are done once and only the numeric
+      // factorisation is repeated.
+      if (!direct_solver)
+        {
+          linear_problem = std::make_unique<Epetra_LinearProblem>(
+            const_cast<Epetra_CrsMatrix *>(&system_matrix.trilinos_matrix()),
+            &newton_update.trilinos_vector(),
+            &system_rhs.trilinos_vector());
+          Amesos factory;
+          direct_solver.reset(
+            factory.Create(parameters.direct_solver.c_str(), *linear_problem));
+          AssertThrow(direct_solver != nullptr,
+                      ExcMessage("Solid solver/Direct solver: " +
+                                 parameters.direct_solver +
+                                 " is not available in this Trilinos."));
+          AssertThrow(direct_solver->SymbolicFactorization() == 0,
+                      ExcMessage("Symbolic factorisation failed."));
+        }
+      AssertThrow(direct_solver->NumericFactorization() == 0,
+                  ExcMessage("Numeric factorisation failed (singular "
+                             "tangent?)."));
+      AssertThrow(direct_solver->Solve() == 0,
+                  ExcMessage("Direct solve failed."));
       constraints.distribute(newton_update);
       ++linear_iterations;
     }

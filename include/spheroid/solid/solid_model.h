@@ -15,6 +15,9 @@
 #include <spheroid/core/simulation_context.h>
 #include <spheroid/solid/viscoelastic_law.h>
 
+#include <Amesos_BaseSolver.h>
+#include <Epetra_LinearProblem.h>
+
 #include <memory>
 #include <string>
 #include <vector>
@@ -156,6 +159,11 @@ namespace Spheroid
       Vector solution_owned;  ///< current iterate, owned
       Vector old_solution;    ///< accepted state at t_n, ghosted
       Vector older_solution;  ///< accepted state at t_{n-1}, ghosted
+
+      /// Direct solver on system_matrix, newton_update, system_rhs; made at
+      /// the first solve and kept, with its symbolic factorisation.
+      std::unique_ptr<Epetra_LinearProblem> linear_problem;
+      std::unique_ptr<Amesos_BaseSolver>    direct_solver;
 
       dealii::CellDataStorage<CellIterator, QuadraturePointHistory<dim>>
         history;
