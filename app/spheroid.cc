@@ -55,7 +55,7 @@ namespace
   void
   run(dealii::ParameterHandler &prm, const bool print)
   {
-    Spheroid::Simulator<dim> simulator(prm, MPI_COMM_WORLD);
+    Spheroid::Simulator<dim>   simulator(prm, MPI_COMM_WORLD);
     const Spheroid::RunSummary summary = simulator.run();
     if (print)
       {
@@ -78,7 +78,7 @@ int
 main(int argc, char **argv)
 {
   dealii::Utilities::MPI::MPI_InitFinalize mpi(argc, argv, 1);
-  const bool is_root =
+  const bool                               is_root =
     (dealii::Utilities::MPI::this_mpi_process(MPI_COMM_WORLD) == 0);
   dealii::deal_II_exceptions::disable_abort_on_exception();
 

@@ -6,7 +6,7 @@ namespace Spheroid
   {
     template <int dim>
     ContactResponse<dim>
-    plate_contact_response(const RigidPlate &        plate,
+    plate_contact_response(const RigidPlate         &plate,
                            const dealii::Point<dim> &x,
                            const dealii::Point<dim> &anchor,
                            const double              normal_penalty,
@@ -62,8 +62,8 @@ namespace Spheroid
     ContactParameters::parse_parameters(dealii::ParameterHandler &prm)
     {
       prm.enter_subsection("Contact");
-      friction = (prm.get("Friction") == "sticking" ? Friction::sticking :
-                                                      Friction::frictionless);
+      friction       = (prm.get("Friction") == "sticking" ? Friction::sticking :
+                                                            Friction::frictionless);
       penalty_factor = prm.get_double("Penalty factor");
       AssertThrow(penalty_factor > 0,
                   dealii::ExcMessage(

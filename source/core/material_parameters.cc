@@ -23,10 +23,11 @@ namespace Spheroid
                       Double(0, 1),
                       "Long-term shear modulus over the instantaneous one, "
                       "G_inf / G0, in [0, 1].");
-    prm.declare_entry("Relaxation time",
-                      "10",
-                      Double(0),
-                      "Relaxation time lambda1 of the Maxwell branch [s], > 0.");
+    prm.declare_entry(
+      "Relaxation time",
+      "10",
+      Double(0),
+      "Relaxation time lambda1 of the Maxwell branch [s], > 0.");
     prm.declare_entry("Beta",
                       "0.2",
                       Double(0, 1),
@@ -50,11 +51,11 @@ namespace Spheroid
   MaterialParameters::parse_parameters(dealii::ParameterHandler &prm)
   {
     prm.enter_subsection("Material");
-    youngs_modulus  = prm.get_double("Young's modulus");
-    poissons_ratio  = prm.get_double("Poisson's ratio");
-    alpha           = prm.get_double("Alpha");
-    relaxation_time = prm.get_double("Relaxation time");
-    beta            = prm.get_double("Beta");
+    youngs_modulus          = prm.get_double("Young's modulus");
+    poissons_ratio          = prm.get_double("Poisson's ratio");
+    alpha                   = prm.get_double("Alpha");
+    relaxation_time         = prm.get_double("Relaxation time");
+    beta                    = prm.get_double("Beta");
     const std::string prony = prm.get("Prony series");
     prm.leave_subsection();
 

@@ -6,12 +6,13 @@ namespace Spheroid
   RunParameters::declare_parameters(dealii::ParameterHandler &prm)
   {
     using namespace dealii::Patterns;
-    prm.declare_entry("Model",
-                      "solid",
-                      Selection("solid|fluid"),
-                      "Physics model: solid (finite-strain viscoelastic solid, "
-                      "Lagrangian) or fluid (Eulerian viscoelastic fluid with a "
-                      "free surface).");
+    prm.declare_entry(
+      "Model",
+      "solid",
+      Selection("solid|fluid"),
+      "Physics model: solid (finite-strain viscoelastic solid, "
+      "Lagrangian) or fluid (Eulerian viscoelastic fluid with a "
+      "free surface).");
     prm.declare_entry("Dimension",
                       "3",
                       Integer(2, 3),
@@ -48,7 +49,8 @@ namespace Spheroid
     max_cut_backs = prm.get_integer("Maximum cut-backs");
     prm.leave_subsection();
     AssertThrow(time_step > 0,
-                dealii::ExcMessage("Time stepping/Time step must be positive."));
+                dealii::ExcMessage(
+                  "Time stepping/Time step must be positive."));
     AssertThrow(!output_directory.empty(),
                 dealii::ExcMessage("Output directory must not be empty."));
   }

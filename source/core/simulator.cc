@@ -62,10 +62,8 @@ namespace Spheroid
   Simulator<dim>::Simulator(ParameterHandler &prm,
                             const MPI_Comm    mpi_communicator)
     : mpi_communicator(mpi_communicator)
-    , pcout(std::cout,
-            Utilities::MPI::this_mpi_process(mpi_communicator) == 0)
-    , triangulation(mpi_communicator,
-                    Triangulation<dim>::maximum_smoothing)
+    , pcout(std::cout, Utilities::MPI::this_mpi_process(mpi_communicator) == 0)
+    , triangulation(mpi_communicator, Triangulation<dim>::maximum_smoothing)
   {
     run_parameters.parse_parameters(prm);
     material.parse_parameters(prm);
@@ -75,8 +73,7 @@ namespace Spheroid
     field_output.parse_parameters(prm);
     check_consistency();
 
-    prepare_output_directory(run_parameters.output_directory,
-                             mpi_communicator);
+    prepare_output_directory(run_parameters.output_directory, mpi_communicator);
     statistics = std::make_unique<Output::StatisticsTable>(
       run_parameters.output_directory + "/statistics.csv", mpi_communicator);
 
@@ -119,7 +116,8 @@ namespace Spheroid
   void
   Simulator<dim>::check_consistency() const
   {
-    const double max_approach = schedule.plate_speed * schedule.compression_time;
+    const double max_approach =
+      schedule.plate_speed * schedule.compression_time;
     AssertThrow(max_approach < 0.95 * geometry.initial_height(),
                 ExcMessage("Loading: Plate speed * Compression time = " +
                            std::to_string(max_approach) +
@@ -148,8 +146,8 @@ namespace Spheroid
     statistics->add_value("wall_time", wall_clock.wall_time());
     statistics->finish_row();
 
-    const double force = statistics->last_value("force");
-    summary.peak_force = std::max(summary.peak_force, force);
+    const double force                   = statistics->last_value("force");
+    summary.peak_force                   = std::max(summary.peak_force, force);
     const std::vector<double> boundaries = schedule.phase_boundaries();
     const double end_of_hold = schedule.compression_time + schedule.hold_time;
     if (std::abs(t - end_of_hold) < 1e-9 * schedule.end_time)
@@ -165,12 +163,12 @@ namespace Spheroid
   Simulator<dim>::print_step_line(const unsigned int step,
                                   const double       t,
                                   const double       dt,
-                                  const StepStatus & status) const
+                                  const StepStatus  &status) const
   {
     std::ostringstream line;
     line << "step " << std::setw(4) << step << "  t = " << std::setw(8)
-         << std::fixed << std::setprecision(3) << t << " s  dt = "
-         << std::setprecision(3) << dt << "  "
+         << std::fixed << std::setprecision(3) << t
+         << " s  dt = " << std::setprecision(3) << dt << "  "
          << Loading::LoadingSchedule::phase_name(schedule.phase(t))
          << "  force = " << std::setprecision(3)
          << 1e6 * statistics->last_value("force")
@@ -209,7 +207,7 @@ namespace Spheroid
       model->setup();
     }
 
-    double       t = 0;
+    double       t    = 0;
     unsigned int step = 0;
     StepStatus   initial;
     initial.converged = true;
@@ -220,7 +218,7 @@ namespace Spheroid
 
     const double dt_max = run_parameters.time_step;
     const double dt_min = dt_max / std::pow(2., run_parameters.max_cut_backs);
-    double       dt_allowed = dt_max;
+    double       dt_allowed              = dt_max;
     const std::vector<double> boundaries = schedule.phase_boundaries();
 
     while (t < schedule.end_time * (1 - 1e-12))

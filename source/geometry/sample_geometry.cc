@@ -73,15 +73,15 @@ namespace Spheroid
     SampleGeometry<dim>::parse_parameters(ParameterHandler &prm)
     {
       prm.enter_subsection("Geometry");
-      const std::string s = prm.get("Shape");
-      shape = (s == "sphere" || s == "disk") ?
-                Shape::sphere :
-                ((s == "cylinder" || s == "rectangle") ? Shape::cylinder :
-                                                          Shape::cube);
-      const std::string sym = prm.get("Symmetry");
-      symmetry = (sym == "full" ? Symmetry::full :
-                                  (sym == "octant" ? Symmetry::octant :
-                                                     Symmetry::axisymmetric));
+      const std::string s       = prm.get("Shape");
+      shape                     = (s == "sphere" || s == "disk") ?
+                                    Shape::sphere :
+                                    ((s == "cylinder" || s == "rectangle") ? Shape::cylinder :
+                                                                             Shape::cube);
+      const std::string sym     = prm.get("Symmetry");
+      symmetry                  = (sym == "full" ? Symmetry::full :
+                                                   (sym == "octant" ? Symmetry::octant :
+                                                                      Symmetry::axisymmetric));
       radius                    = prm.get_double("Radius");
       height                    = prm.get_double("Height");
       global_refinement         = prm.get_integer("Global refinement");
@@ -138,8 +138,7 @@ namespace Spheroid
 
     template <int dim>
     Contact::PlatePair
-    SampleGeometry<dim>::plates(const double approach,
-                                const bool   present) const
+    SampleGeometry<dim>::plates(const double approach, const bool present) const
     {
       const double       half_gap = 0.5 * (initial_height() - approach);
       Contact::PlatePair pair;
@@ -200,11 +199,11 @@ namespace Spheroid
               lower[d]          = is_reduced() ? 0 : -half;
               upper[d]          = half;
             }
-          const double smallest = std::min(radius, half_height);
+          const double              smallest = std::min(radius, half_height);
           std::vector<unsigned int> repetitions(dim);
           for (unsigned int d = 0; d < dim; ++d)
-            repetitions[d] = std::max(
-              1, int(std::round((upper[d] - lower[d]) / smallest)));
+            repetitions[d] =
+              std::max(1, int(std::round((upper[d] - lower[d]) / smallest)));
           GridGenerator::subdivided_hyper_rectangle(tria,
                                                     repetitions,
                                                     lower,
@@ -300,8 +299,7 @@ namespace Spheroid
             if (cell->is_locally_owned())
               for (const Point<dim> &p : first_contacts)
                 if (cell->center().distance(p) <
-                    contact_refinement_radius * radius +
-                      0.5 * cell->diameter())
+                    contact_refinement_radius * radius + 0.5 * cell->diameter())
                   cell->set_refine_flag();
           tria.execute_coarsening_and_refinement();
         }

@@ -48,11 +48,11 @@ namespace Spheroid
       compression_time            = prm.get_double("Compression time");
       hold_time                   = prm.get_double("Hold time");
       const std::string release_s = prm.get("Release");
-      release = (release_s == "slow" ?
-                   Release::slow :
-                   (release_s == "instantaneous" ? Release::instantaneous :
-                                                   Release::none));
-      end_time = prm.get_double("End time");
+      release                     = (release_s == "slow" ?
+                                       Release::slow :
+                                       (release_s == "instantaneous" ? Release::instantaneous :
+                                                                       Release::none));
+      end_time                    = prm.get_double("End time");
       prm.leave_subsection();
 
       AssertThrow(end_time > 0,

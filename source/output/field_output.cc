@@ -58,7 +58,7 @@ namespace Spheroid
     void
     FieldOutput::write(const dealii::DataOut<dim> &data_out,
                        const double                t,
-                       const std::string &         directory,
+                       const std::string          &directory,
                        const MPI_Comm              mpi_communicator)
     {
       const std::string pvtu = data_out.write_vtu_with_pvtu_record(

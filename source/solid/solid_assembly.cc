@@ -26,9 +26,9 @@ namespace Spheroid
     template <int dim>
     struct SolidModel<dim>::ScratchData
     {
-      ScratchData(const Mapping<dim> &      mapping,
-                  const FiniteElement<dim> &fe,
-                  const Quadrature<dim> &   quadrature,
+      ScratchData(const Mapping<dim>        &mapping,
+                  const FiniteElement<dim>  &fe,
+                  const Quadrature<dim>     &quadrature,
                   const Quadrature<dim - 1> &face_quadrature)
         : fe_values(mapping,
                     fe,
@@ -54,14 +54,14 @@ namespace Spheroid
                       other.fe_face_values.get_quadrature())
       {}
 
-      FEValues<dim>                     fe_values;
-      FEFaceValues<dim>                 fe_face_values;
-      std::vector<Tensor<2, dim>>       displacement_gradients;
-      std::vector<double>               pressures;
-      std::vector<Tensor<1, dim>>       face_displacements;
-      std::vector<Tensor<1, dim>>       old_face_displacements;
-      std::vector<Tensor<1, dim>>       spatial_gradients;
-      std::vector<double>               shape_values;
+      FEValues<dim>               fe_values;
+      FEFaceValues<dim>           fe_face_values;
+      std::vector<Tensor<2, dim>> displacement_gradients;
+      std::vector<double>         pressures;
+      std::vector<Tensor<1, dim>> face_displacements;
+      std::vector<Tensor<1, dim>> old_face_displacements;
+      std::vector<Tensor<1, dim>> spatial_gradients;
+      std::vector<double>         shape_values;
     };
 
 
@@ -86,8 +86,8 @@ namespace Spheroid
     template <int dim>
     void
     SolidModel<dim>::assemble_one_cell(const CellIterator &cell,
-                                       ScratchData &       scratch,
-                                       CopyData &          copy,
+                                       ScratchData        &scratch,
+                                       CopyData           &copy,
                                        const bool          with_matrix) const
     {
       const FEValuesExtractors::Vector displacement(0);
@@ -118,9 +118,9 @@ namespace Spheroid
               copy.measures.valid = false;
               return;
             }
-          const Tensor<2, dim> F_inv = invert(F);
-          const double         p     = scratch.pressures[q];
-          const double         pJ    = p * J;
+          const Tensor<2, dim>          F_inv = invert(F);
+          const double                  p     = scratch.pressures[q];
+          const double                  pJ    = p * J;
           const SymmetricTensor<2, dim> tau =
             law.kirchhoff_stress(F, p, point_history[q]->state);
           const double mu  = law.tangent_shear_modulus();
@@ -137,7 +137,7 @@ namespace Spheroid
           const double constraint = law.pressure_constraint(J, p);
           for (unsigned int i = 0; i < n_dofs; ++i)
             {
-              const unsigned int ci = fe.system_to_component_index(i).first;
+              const unsigned int    ci = fe.system_to_component_index(i).first;
               const Tensor<1, dim> &gi = scratch.spatial_gradients[i];
               if (ci < dim)
                 copy.cell_rhs(i) -= (tau * gi)[ci] * JxW;
@@ -149,13 +149,13 @@ namespace Spheroid
               const Tensor<1, dim> tau_gi = tau * gi;
               for (unsigned int j = 0; j <= i; ++j)
                 {
-                  const unsigned int cj =
-                    fe.system_to_component_index(j).first;
+                  const unsigned int cj = fe.system_to_component_index(j).first;
                   const Tensor<1, dim> &gj = scratch.spatial_gradients[j];
                   double                value;
                   if (ci < dim && cj < dim)
                     {
-                      value = (mu + pJ) * gi[cj] * gj[ci] - pJ * gi[ci] * gj[cj];
+                      value =
+                        (mu + pJ) * gi[cj] * gj[ci] - pJ * gi[ci] * gj[cj];
                       if (ci == cj)
                         value += (mu + pJ) * (gi * gj) + tau_gi * gj;
                     }
@@ -190,7 +190,7 @@ namespace Spheroid
             if (sticking)
               scratch.fe_face_values[displacement].get_function_values(
                 old_solution, scratch.old_face_displacements);
-            const auto surface = surface_history.get_data(cell);
+            const auto         surface  = surface_history.get_data(cell);
             const unsigned int n_face_q = face_quadrature.size();
 
             for (const unsigned int q :
@@ -202,17 +202,19 @@ namespace Spheroid
                 if (sticking)
                   {
                     const auto &point = *surface[f * n_face_q + q];
-                    anchor = point.has_anchor ?
-                               point.anchor :
-                               X + scratch.old_face_displacements[q];
+                    anchor            = point.has_anchor ?
+                                          point.anchor :
+                                          X + scratch.old_face_displacements[q];
                   }
                 const double JxW = scratch.fe_face_values.JxW(q);
                 for (const Contact::RigidPlate &plate : plates.plates)
                   {
                     const Contact::ContactResponse<dim> response =
-                      Contact::plate_contact_response(
-                        plate, x, anchor, normal_penalty,
-                        context.contact.friction);
+                      Contact::plate_contact_response(plate,
+                                                      x,
+                                                      anchor,
+                                                      normal_penalty,
+                                                      context.contact.friction);
                     copy.measures.max_penetration =
                       std::max(copy.measures.max_penetration,
                                response.penetration);
@@ -266,11 +268,10 @@ namespace Spheroid
       measures   = StateMeasures();
 
       using Iterator = FilteredIterator<CellIterator>;
-      auto worker    = [&](const CellIterator &cell,
-                        ScratchData &       scratch,
-                        CopyData &          copy) {
-        assemble_one_cell(cell, scratch, copy, with_matrix);
-      };
+      auto worker =
+        [&](const CellIterator &cell, ScratchData &scratch, CopyData &copy) {
+          assemble_one_cell(cell, scratch, copy, with_matrix);
+        };
       auto copier = [&](const CopyData &copy) {
         measures.valid &= copy.measures.valid;
         measures.force += copy.measures.force;
@@ -292,14 +293,14 @@ namespace Spheroid
                                                  system_rhs);
       };
 
-      WorkStream::run(
-        Iterator(IteratorFilters::LocallyOwnedCell(),
-                 dof_handler.begin_active()),
-        Iterator(IteratorFilters::LocallyOwnedCell(), dof_handler.end()),
-        worker,
-        copier,
-        ScratchData(mapping, fe, quadrature, face_quadrature),
-        CopyData(fe.n_dofs_per_cell()));
+      WorkStream::run(Iterator(IteratorFilters::LocallyOwnedCell(),
+                               dof_handler.begin_active()),
+                      Iterator(IteratorFilters::LocallyOwnedCell(),
+                               dof_handler.end()),
+                      worker,
+                      copier,
+                      ScratchData(mapping, fe, quadrature, face_quadrature),
+                      CopyData(fe.n_dofs_per_cell()));
 
       if (with_matrix)
         system_matrix.compress(VectorOperation::add);
@@ -321,24 +322,20 @@ namespace Spheroid
     SolidModel<dim>::update_history()
     {
       const FEValuesExtractors::Vector displacement(0);
-      FEValues<dim> fe_values(mapping, fe, quadrature, update_gradients);
-      FEFaceValues<dim> fe_face_values(mapping,
-                                       fe,
-                                       face_quadrature,
-                                       update_values |
-                                         update_quadrature_points);
+      FEValues<dim>     fe_values(mapping, fe, quadrature, update_gradients);
+      FEFaceValues<dim> fe_face_values(
+        mapping, fe, face_quadrature, update_values | update_quadrature_points);
       std::vector<Tensor<2, dim>> gradients(quadrature.size());
       std::vector<Tensor<1, dim>> face_u(face_quadrature.size());
       std::vector<Tensor<1, dim>> face_u_old(face_quadrature.size());
-      const bool sticking =
+      const bool                  sticking =
         (context.contact.friction == Contact::Friction::sticking);
 
       for (const auto &cell : dof_handler.active_cell_iterators())
         if (cell->is_locally_owned())
           {
             fe_values.reinit(cell);
-            fe_values[displacement].get_function_gradients(solution,
-                                                           gradients);
+            fe_values[displacement].get_function_gradients(solution, gradients);
             const auto point_history = history.get_data(cell);
             for (const unsigned int q : fe_values.quadrature_point_indices())
               {
@@ -362,14 +359,14 @@ namespace Spheroid
                   fe_face_values.reinit(cell, f);
                   fe_face_values[displacement].get_function_values(solution,
                                                                    face_u);
-                  fe_face_values[displacement].get_function_values(
-                    old_solution, face_u_old);
+                  fe_face_values[displacement].get_function_values(old_solution,
+                                                                   face_u_old);
                   for (const unsigned int q :
                        fe_face_values.quadrature_point_indices())
                     {
                       auto &point = *surface[f * face_quadrature.size() + q];
                       const Point<dim> X = fe_face_values.quadrature_point(q);
-                      bool in_contact = false;
+                      bool             in_contact = false;
                       for (const auto &plate : plates.plates)
                         in_contact |= plate.penetration(X + face_u[q]) > 0;
                       if (in_contact && !point.has_anchor)
@@ -393,16 +390,15 @@ namespace Spheroid
                               quadrature,
                               update_values | update_gradients |
                                 update_JxW_values);
-      std::vector<Tensor<2, dim>> gradients(quadrature.size());
-      std::vector<double>         pressures(quadrature.size());
+      std::vector<Tensor<2, dim>>      gradients(quadrature.size());
+      std::vector<double>              pressures(quadrature.size());
       std::vector<double> von_mises(context.triangulation.n_active_cells(), 0);
 
       for (const auto &cell : dof_handler.active_cell_iterators())
         if (cell->is_locally_owned())
           {
             fe_values.reinit(cell);
-            fe_values[displacement].get_function_gradients(solution,
-                                                           gradients);
+            fe_values[displacement].get_function_gradients(solution, gradients);
             fe_values[pressure].get_function_values(solution, pressures);
             const auto point_history = history.get_data(cell);
             double     integral = 0, measure = 0;
@@ -414,7 +410,9 @@ namespace Spheroid
                 // Cauchy stress, embedded in 3D: in plane strain the
                 // out-of-plane stress is -p (B_zz = A_zz = 1).
                 const SymmetricTensor<2, dim> sigma =
-                  law.kirchhoff_stress(F, pressures[q], point_history[q]->state) /
+                  law.kirchhoff_stress(F,
+                                       pressures[q],
+                                       point_history[q]->state) /
                   J;
                 SymmetricTensor<2, 3> sigma_3d;
                 for (unsigned int a = 0; a < dim; ++a)

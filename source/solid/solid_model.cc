@@ -103,7 +103,7 @@ namespace Spheroid
 
     template <int dim>
     SolidModel<dim>::SolidModel(const SimulationContext<dim> &context,
-                                ParameterHandler &            prm)
+                                ParameterHandler             &prm)
       : context(context)
       , parameters(parsed_solver_parameters(prm))
       , law(context.material)
@@ -184,9 +184,9 @@ namespace Spheroid
             if (face->at_boundary() &&
                 face->boundary_id() == Geometry::BoundaryId::free_surface)
               h = std::min(h, face->diameter());
-      h              = Utilities::MPI::min(h, comm);
-      normal_penalty = context.contact.normal_penalty(
-        context.material.youngs_modulus, h);
+      h = Utilities::MPI::min(h, comm);
+      normal_penalty =
+        context.contact.normal_penalty(context.material.youngs_modulus, h);
 
       plates = context.geometry.plates(0, true);
       law.set_time_step(context.run.time_step);
@@ -195,14 +195,14 @@ namespace Spheroid
 
       const types::global_dof_index n_pressure_dofs =
         Utilities::MPI::sum(pressure_dofs.n_elements(), comm);
-      context.pcout << "solid model: " << context.triangulation.n_global_active_cells()
+      context.pcout << "solid model: "
+                    << context.triangulation.n_global_active_cells()
                     << " cells, " << dof_handler.n_dofs() << " DoFs ("
                     << dof_handler.n_dofs() - n_pressure_dofs << " + "
-                    << n_pressure_dofs
-                    << "), Q" << parameters.displacement_degree << "-Q"
-                    << parameters.displacement_degree - 1
-                    << ", plate penalty " << normal_penalty << " Pa/m"
-                    << std::endl;
+                    << n_pressure_dofs << "), Q"
+                    << parameters.displacement_degree << "-Q"
+                    << parameters.displacement_degree - 1 << ", plate penalty "
+                    << normal_penalty << " Pa/m" << std::endl;
     }
 
 
@@ -216,8 +216,7 @@ namespace Spheroid
       DoFTools::make_hanging_node_constraints(dof_handler, constraints);
 
       const auto constrain_component = [&](const types::global_dof_index dof) {
-        if (constraints.can_store_line(dof) &&
-            !constraints.is_constrained(dof))
+        if (constraints.can_store_line(dof) && !constraints.is_constrained(dof))
           constraints.add_line(dof);
       };
 
@@ -262,16 +261,16 @@ namespace Spheroid
                   const bool on_x_axis = (dim == 3) && x[0] > tolerance &&
                                          std::abs(x[1]) < tolerance &&
                                          std::abs(x[dim - 1]) < tolerance;
-                  if ((c < dim - 1 && on_axis) ||
-                      (c == dim - 1 && at_centre) || (c == 1 && on_x_axis))
+                  if ((c < dim - 1 && on_axis) || (c == dim - 1 && at_centre) ||
+                      (c == 1 && on_x_axis))
                     {
                       constrain_component(dof);
                       ++n_rigid;
                     }
                 }
             }
-          AssertThrow(Utilities::MPI::sum(n_rigid,
-                                          context.mpi_communicator) > 0,
+          AssertThrow(Utilities::MPI::sum(n_rigid, context.mpi_communicator) >
+                        0,
                       ExcMessage("Geometry/Symmetry = full: the mesh has no "
                                  "node at the sample centre to hold it in "
                                  "place; increase Global refinement or use "
@@ -512,7 +511,7 @@ namespace Spheroid
     double
     SolidModel<dim>::current_height() const
     {
-      double lowest = std::numeric_limits<double>::max();
+      double lowest  = std::numeric_limits<double>::max();
       double highest = -std::numeric_limits<double>::max();
       for (const auto &[dof, z] : vertical_dofs)
         {
@@ -534,7 +533,8 @@ namespace Spheroid
       const Geometry::SampleGeometry<dim> &geometry = context.geometry;
       statistics.add_value("height", current_height());
       statistics.add_value("force", measures.force * geometry.force_factor());
-      statistics.add_value("volume", measures.volume * geometry.volume_factor());
+      statistics.add_value("volume",
+                           measures.volume * geometry.volume_factor());
       statistics.add_value("volume_change",
                            measures.volume / initial_volume - 1);
       statistics.add_value("max_penetration", measures.max_penetration);
@@ -565,7 +565,7 @@ namespace Spheroid
         void
         evaluate_vector_field(
           const DataPostprocessorInputs::Vector<dim> &inputs,
-          std::vector<dealii::Vector<double>> &computed) const override
+          std::vector<dealii::Vector<double>>        &computed) const override
         {
           for (unsigned int q = 0; q < inputs.evaluation_points.size(); ++q)
             {
@@ -574,8 +574,7 @@ namespace Spheroid
                 x[d] += inputs.solution_values[q][d];
               double pressure = 0;
               for (const auto &plate : plates.plates)
-                pressure =
-                  std::max(pressure, penalty * plate.penetration(x));
+                pressure = std::max(pressure, penalty * plate.penetration(x));
               computed[q](0) = pressure;
             }
         }
@@ -597,9 +596,10 @@ namespace Spheroid
       std::vector<std::string> names(dim, "displacement");
       names.emplace_back("pressure");
       std::vector<DataComponentInterpretation::DataComponentInterpretation>
-        interpretation(dim,
-                       DataComponentInterpretation::component_is_part_of_vector);
-      interpretation.push_back(DataComponentInterpretation::component_is_scalar);
+        interpretation(
+          dim, DataComponentInterpretation::component_is_part_of_vector);
+      interpretation.push_back(
+        DataComponentInterpretation::component_is_scalar);
 
       DataOut<dim> data_out;
       data_out.attach_dof_handler(dof_handler);

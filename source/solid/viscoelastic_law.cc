@@ -11,7 +11,7 @@ namespace Spheroid
     ExponentialWeights
     exponential_weights(const double dt, const double relaxation_time)
     {
-      const double h = dt / relaxation_time;
+      const double       h = dt / relaxation_time;
       ExponentialWeights w;
       w.decay = std::exp(-h);
       // weight_old = (1 - e^-h (1 + h)) / h; for small h the difference
@@ -69,7 +69,7 @@ namespace Spheroid
     template <int dim>
     SymmetricTensor<2, dim>
     ViscoelasticLaw<dim>::kirchhoff_stress_without_pressure(
-      const Tensor<2, dim> &        F,
+      const Tensor<2, dim>         &F,
       const ViscoelasticState<dim> &state) const
     {
       const SymmetricTensor<2, dim> I = unit_symmetric_tensor<dim>();
@@ -95,7 +95,7 @@ namespace Spheroid
     template <int dim>
     SymmetricTensor<2, dim>
     ViscoelasticLaw<dim>::kirchhoff_stress(
-      const Tensor<2, dim> &        F,
+      const Tensor<2, dim>         &F,
       const double                  pressure,
       const ViscoelasticState<dim> &state) const
     {
@@ -121,12 +121,11 @@ namespace Spheroid
     template <int dim>
     ViscoelasticState<dim>
     ViscoelasticLaw<dim>::updated_state(
-      const Tensor<2, dim> &        F,
+      const Tensor<2, dim>         &F,
       const ViscoelasticState<dim> &state) const
     {
       ViscoelasticState<dim> updated;
-      updated.inverse_right_cauchy_green =
-        invert(symmetrize(transpose(F) * F));
+      updated.inverse_right_cauchy_green = invert(symmetrize(transpose(F) * F));
       updated.internal_tensors.resize(branches.size());
       for (unsigned int i = 0; i < branches.size(); ++i)
         updated.internal_tensors[i] =

@@ -8,7 +8,7 @@ namespace Spheroid
   namespace Verification
   {
     HomogeneousCompression::HomogeneousCompression(
-      const MaterialParameters &      material,
+      const MaterialParameters       &material,
       const Loading::LoadingSchedule &schedule,
       const bool                      plane_strain,
       const double                    initial_height,
@@ -87,15 +87,16 @@ namespace Spheroid
       Internal h;
       h.lateral.assign(branches.size(), 1.);
       h.vertical.assign(branches.size(), 1.);
-      const auto axpy = [](const Internal &x, const double a, const Internal &y) {
-        Internal z = x;
-        for (unsigned int i = 0; i < x.lateral.size(); ++i)
-          {
-            z.lateral[i] += a * y.lateral[i];
-            z.vertical[i] += a * y.vertical[i];
-          }
-        return z;
-      };
+      const auto axpy =
+        [](const Internal &x, const double a, const Internal &y) {
+          Internal z = x;
+          for (unsigned int i = 0; i < x.lateral.size(); ++i)
+            {
+              z.lateral[i] += a * y.lateral[i];
+              z.vertical[i] += a * y.vertical[i];
+            }
+          return z;
+        };
 
       std::vector<HomogeneousState> states;
       double                        t = 0;

@@ -51,16 +51,15 @@ main(int argc, char **argv)
     }
 
   deallog << "rectangle, Prony series 0.5:1, 0.3:10" << std::endl;
-  Testing::check_homogeneous_run(
-    rectangle_scene + R"(
+  Testing::check_homogeneous_run(rectangle_scene + R"(
       set Output directory = rectangle-prony
       subsection Material
         set Prony series = 0.5:1, 0.3:10
       end)",
-    true,
-    W0,
-    5e-3,
-    5e-3);
+                                 true,
+                                 W0,
+                                 5e-3,
+                                 5e-3);
 
   deallog << "rectangle, alpha = 1" << std::endl;
   const Spheroid::Output::StatisticsData elastic =

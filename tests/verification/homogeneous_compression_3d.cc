@@ -75,7 +75,7 @@ main(int argc, char **argv)
       set Write fields = false
     end
   )");
-  const double G0 = 9e3 / 3, A0 = 4 * R * R, H0 = 2 * R;
+  const double        G0 = 9e3 / 3, A0 = 4 * R * R, H0 = 2 * R;
   std::vector<double> neo_hookean;
   for (const double t : elastic.column("time"))
     {

@@ -28,8 +28,8 @@ namespace
   double
   hereditary_integral(const double t, const double alpha, const double lambda)
   {
-    const unsigned int n = 2000;
-    const double       h = std::sqrt(t) / n;
+    const unsigned int n   = 2000;
+    const double       h   = std::sqrt(t) / n;
     double             sum = 0;
     for (unsigned int i = 0; i <= n; ++i)
       {
@@ -88,11 +88,11 @@ main(int argc, char **argv)
   deallog.depth_console(0);
 
   const double alpha = 0.2, lambda = 10;
-  const auto   elastic = Testing::run_scene(scene("elastic", 1.));
+  const auto   elastic      = Testing::run_scene(scene("elastic", 1.));
   const auto   viscoelastic = Testing::run_scene(scene("viscoelastic", alpha));
 
-  const std::vector<double> &times = elastic.column("time");
-  double worst_hertz = 0, worst_relaxation = 0;
+  const std::vector<double> &times       = elastic.column("time");
+  double                     worst_hertz = 0, worst_relaxation = 0;
   for (unsigned int i = 1; i < times.size(); ++i)
     {
       const double t             = times[i];
@@ -101,16 +101,15 @@ main(int argc, char **argv)
       const double hertz         = lee_radok_force(t, 1, lambda);
       const double hertz_deviation =
         std::abs(elastic.column("force")[i] / hertz - 1);
-      const double relaxation_deviation =
-        std::abs((viscoelastic.column("force")[i] /
-                  elastic.column("force")[i]) /
-                   (lee_radok_force(t, alpha, lambda) / hertz) -
-                 1);
+      const double relaxation_deviation = std::abs(
+        (viscoelastic.column("force")[i] / elastic.column("force")[i]) /
+          (lee_radok_force(t, alpha, lambda) / hertz) -
+        1);
       std::cout << "  t = " << t << "  a/R = " << contact_ratio
                 << "  |F/F_Hertz - 1| = " << hertz_deviation
                 << "  relaxation ratio error = " << relaxation_deviation
                 << std::endl;
-      worst_hertz = std::max(worst_hertz, hertz_deviation / contact_ratio);
+      worst_hertz      = std::max(worst_hertz, hertz_deviation / contact_ratio);
       worst_relaxation = std::max(worst_relaxation, relaxation_deviation);
     }
   Testing::check_below("max |F/F_Hertz - 1| / (a/R), elastic sphere",
@@ -119,10 +118,10 @@ main(int argc, char **argv)
   Testing::check_below("max relative error of the relaxation ratio",
                        worst_relaxation,
                        0.01);
-  Testing::check_below("max |volume change|, viscoelastic sphere",
-                       Testing::max_difference(
-                         viscoelastic.column("volume_change"),
-                         std::vector<double>(times.size(), 0.),
-                         1.),
-                       1e-3);
+  Testing::check_below(
+    "max |volume change|, viscoelastic sphere",
+    Testing::max_difference(viscoelastic.column("volume_change"),
+                            std::vector<double>(times.size(), 0.),
+                            1.),
+    1e-3);
 }

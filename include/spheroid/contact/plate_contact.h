@@ -49,8 +49,8 @@ namespace Spheroid
     template <int dim>
     struct ContactResponse
     {
-      dealii::Tensor<1, dim> traction; ///< force per reference area on the
-                                       ///< sample [Pa]
+      dealii::Tensor<1, dim> traction;  ///< force per reference area on the
+                                        ///< sample [Pa]
       dealii::Tensor<2, dim> stiffness; ///< d traction / d x [Pa/m]
       double                 penetration;
       bool                   in_contact;
@@ -65,7 +65,7 @@ namespace Spheroid
      */
     template <int dim>
     ContactResponse<dim>
-    plate_contact_response(const RigidPlate &        plate,
+    plate_contact_response(const RigidPlate         &plate,
                            const dealii::Point<dim> &x,
                            const dealii::Point<dim> &anchor,
                            const double              normal_penalty,

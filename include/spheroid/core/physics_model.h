@@ -11,9 +11,9 @@ namespace Spheroid
   /// What a model reports about one attempt at a time step.
   struct StepStatus
   {
-    bool         converged           = false;
+    bool         converged              = false;
     unsigned int n_nonlinear_iterations = 0;
-    unsigned int n_linear_iterations = 0;
+    unsigned int n_linear_iterations    = 0;
     /// Short text for the screen line: the residual history, or the reason
     /// of a failure.
     std::string summary;

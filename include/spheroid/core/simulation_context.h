@@ -22,16 +22,16 @@ namespace Spheroid
   template <int dim>
   struct SimulationContext
   {
-    MPI_Comm                                   mpi_communicator;
-    const RunParameters &                      run;
-    const MaterialParameters &                 material;
-    const Loading::LoadingSchedule &           schedule;
-    const Geometry::SampleGeometry<dim> &      geometry;
-    const Contact::ContactParameters &         contact;
+    MPI_Comm                                           mpi_communicator;
+    const RunParameters                               &run;
+    const MaterialParameters                          &material;
+    const Loading::LoadingSchedule                    &schedule;
+    const Geometry::SampleGeometry<dim>               &geometry;
+    const Contact::ContactParameters                  &contact;
     dealii::parallel::distributed::Triangulation<dim> &triangulation;
-    Output::FieldOutput &                      field_output;
-    dealii::TimerOutput &                      timer;
-    const dealii::ConditionalOStream &         pcout;
+    Output::FieldOutput                               &field_output;
+    dealii::TimerOutput                               &timer;
+    const dealii::ConditionalOStream                  &pcout;
   };
 } // namespace Spheroid
 

@@ -22,11 +22,11 @@ namespace Spheroid
   /// The figures a user wants at the end of a run.
   struct RunSummary
   {
-    double peak_force           = 0; ///< [N]
-    double force_at_end_of_hold = 0; ///< [N]
-    double final_height         = 0; ///< [m]
-    double final_time           = 0; ///< [s]
-    unsigned int n_steps        = 0;
+    double       peak_force           = 0; ///< [N]
+    double       force_at_end_of_hold = 0; ///< [N]
+    double       final_height         = 0; ///< [m]
+    double       final_time           = 0; ///< [s]
+    unsigned int n_steps              = 0;
   };
 
   /**
@@ -59,14 +59,14 @@ namespace Spheroid
     print_step_line(const unsigned int step,
                     const double       t,
                     const double       dt,
-                    const StepStatus & status) const;
+                    const StepStatus  &status) const;
 
     MPI_Comm                   mpi_communicator;
     dealii::ConditionalOStream pcout;
     /// Made once the parameters are known and dropped before an exception
     /// leaves the simulator: TimerOutput must not die during unwinding.
     std::unique_ptr<dealii::TimerOutput> timer;
-    dealii::Timer              wall_clock; ///< started at construction
+    dealii::Timer wall_clock; ///< started at construction
 
     RunParameters                 run_parameters;
     MaterialParameters            material;

@@ -93,11 +93,11 @@ namespace Spheroid
         return symmetry == Symmetry::octant;
       }
 
-      Shape        shape             = Shape::sphere;
-      Symmetry     symmetry          = Symmetry::octant;
-      double       radius            = 110e-6;
-      double       height            = 220e-6;
-      unsigned int global_refinement = 2;
+      Shape        shape                     = Shape::sphere;
+      Symmetry     symmetry                  = Symmetry::octant;
+      double       radius                    = 110e-6;
+      double       height                    = 220e-6;
+      unsigned int global_refinement         = 2;
       unsigned int contact_refinement_levels = 0;
       double       contact_refinement_radius = 0.5;
 

@@ -74,11 +74,11 @@ namespace Spheroid
       std::vector<double>
       phase_boundaries() const;
 
-      double plate_speed      = 3e-6;
-      double compression_time = 36;
-      double hold_time        = 60;
-      Release release         = Release::slow;
-      double end_time         = 132;
+      double  plate_speed      = 3e-6;
+      double  compression_time = 36;
+      double  hold_time        = 60;
+      Release release          = Release::slow;
+      double  end_time         = 132;
 
     private:
       double

@@ -36,16 +36,16 @@ namespace Spheroid
       void
       write(const dealii::DataOut<dim> &data_out,
             const double                t,
-            const std::string &         directory,
+            const std::string          &directory,
             const MPI_Comm              mpi_communicator);
 
-      double       interval          = 6;
-      bool         enabled           = true;
-      unsigned int n_subdivisions    = 2;
+      double       interval       = 6;
+      bool         enabled        = true;
+      unsigned int n_subdivisions = 2;
 
     private:
       std::vector<std::pair<double, std::string>> records;
-      double last_output_time = -1e300;
+      double                                      last_output_time = -1e300;
     };
   } // namespace Output
 } // namespace Spheroid

@@ -49,11 +49,11 @@ namespace Spheroid
       void
       write() const;
 
-      std::string                                  filename;
-      MPI_Comm                                     mpi_communicator;
-      std::vector<std::string>                     columns;
-      std::vector<std::pair<std::string, double>>  current_row;
-      std::vector<std::vector<double>>             rows;
+      std::string                                 filename;
+      MPI_Comm                                    mpi_communicator;
+      std::vector<std::string>                    columns;
+      std::vector<std::pair<std::string, double>> current_row;
+      std::vector<std::vector<double>>            rows;
     };
 
     /// The columns of a statistics.csv file read back, for tests and reports.

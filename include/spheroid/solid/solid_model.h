@@ -61,10 +61,10 @@ namespace Spheroid
     /// Contact and volume measures of the state last assembled.
     struct StateMeasures
     {
-      double force           = 0; ///< on the upper plate, computed part [N]
-      double max_penetration = 0; ///< [m]
-      double contact_area    = 0; ///< reference area in contact [m^2]
-      double volume          = 0; ///< computed part [m^3]
+      double force           = 0;    ///< on the upper plate, computed part [N]
+      double max_penetration = 0;    ///< [m]
+      double contact_area    = 0;    ///< reference area in contact [m^2]
+      double volume          = 0;    ///< computed part [m^3]
       bool   valid           = true; ///< false if some J <= 0
     };
 
@@ -82,7 +82,7 @@ namespace Spheroid
     {
     public:
       SolidModel(const SimulationContext<dim> &context,
-                 dealii::ParameterHandler &    prm);
+                 dealii::ParameterHandler     &prm);
 
       static void
       declare_parameters(dealii::ParameterHandler &prm);
@@ -118,8 +118,8 @@ namespace Spheroid
       assemble(const bool with_matrix);
       void
       assemble_one_cell(const CellIterator &cell,
-                        ScratchData &       scratch,
-                        CopyData &          copy,
+                        ScratchData        &scratch,
+                        CopyData           &copy,
                         const bool          with_matrix) const;
       void
       update_history();
@@ -138,27 +138,27 @@ namespace Spheroid
       double
       current_height() const;
 
-      SimulationContext<dim>  context;
-      SolidSolverParameters   parameters;
-      ViscoelasticLaw<dim>    law;
+      SimulationContext<dim> context;
+      SolidSolverParameters  parameters;
+      ViscoelasticLaw<dim>   law;
 
-      dealii::FESystem<dim>        fe;
-      dealii::DoFHandler<dim>      dof_handler;
-      dealii::MappingQ<dim>        mapping;
-      dealii::QGauss<dim>          quadrature;
-      dealii::QGauss<dim - 1>      face_quadrature;
-      dealii::IndexSet             locally_owned_dofs;
-      dealii::IndexSet             locally_relevant_dofs;
-      dealii::IndexSet             pressure_dofs;
+      dealii::FESystem<dim>             fe;
+      dealii::DoFHandler<dim>           dof_handler;
+      dealii::MappingQ<dim>             mapping;
+      dealii::QGauss<dim>               quadrature;
+      dealii::QGauss<dim - 1>           face_quadrature;
+      dealii::IndexSet                  locally_owned_dofs;
+      dealii::IndexSet                  locally_relevant_dofs;
+      dealii::IndexSet                  pressure_dofs;
       dealii::AffineConstraints<double> constraints;
 
       dealii::TrilinosWrappers::SparseMatrix system_matrix;
-      Vector system_rhs;      ///< -residual (owned)
-      Vector newton_update;   ///< owned
-      Vector solution;        ///< current iterate, ghosted
-      Vector solution_owned;  ///< current iterate, owned
-      Vector old_solution;    ///< accepted state at t_n, ghosted
-      Vector older_solution;  ///< accepted state at t_{n-1}, ghosted
+      Vector                                 system_rhs; ///< -residual (owned)
+      Vector                                 newton_update; ///< owned
+      Vector solution;       ///< current iterate, ghosted
+      Vector solution_owned; ///< current iterate, owned
+      Vector old_solution;   ///< accepted state at t_n, ghosted
+      Vector older_solution; ///< accepted state at t_{n-1}, ghosted
 
       /// Direct solver on system_matrix, newton_update, system_rhs; made at
       /// the first solve and kept, with its symbolic factorisation.
@@ -177,12 +177,12 @@ namespace Spheroid
       Contact::PlatePair plates;          ///< plates at the step's end
       double             normal_penalty;  ///< [Pa/m]
       double             step_length = 0; ///< dt of the step being solved
-      double             previous_step_length = 0;
+      double             previous_step_length   = 0;
       double             previous_approach_rate = 0;
       double             step_approach_rate     = 0;
-      StateMeasures      measures;        ///< of the last assembly
+      StateMeasures      measures; ///< of the last assembly
       double             initial_volume = 0;
-      double             force_scale; ///< G0 R^(dim-1) [N, 2D: N/m]
+      double             force_scale;             ///< G0 R^(dim-1) [N, 2D: N/m]
       double             pressure_residual_scale; ///< G0 / R [Pa/m]
       unsigned int       linear_iterations = 0;
     };

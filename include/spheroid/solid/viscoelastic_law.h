@@ -71,13 +71,13 @@ namespace Spheroid
       /// Kirchhoff stress without the pressure term [Pa].
       dealii::SymmetricTensor<2, dim>
       kirchhoff_stress_without_pressure(
-        const dealii::Tensor<2, dim> & F,
+        const dealii::Tensor<2, dim> &F,
         const ViscoelasticState<dim> &state) const;
 
       /// Total Kirchhoff stress tau = (above) - J p I [Pa].
       dealii::SymmetricTensor<2, dim>
-      kirchhoff_stress(const dealii::Tensor<2, dim> & F,
-                       const double                   pressure,
+      kirchhoff_stress(const dealii::Tensor<2, dim> &F,
+                       const double                  pressure,
                        const ViscoelasticState<dim> &state) const;
 
       /// mu_eff of the spatial tangent for the current step [Pa].
@@ -96,7 +96,7 @@ namespace Spheroid
 
       /// The state at the end of the current step, for deformation @p F.
       ViscoelasticState<dim>
-      updated_state(const dealii::Tensor<2, dim> & F,
+      updated_state(const dealii::Tensor<2, dim> &F,
                     const ViscoelasticState<dim> &state) const;
 
       /// Pressure constraint g(J, p) = (J - 1) + p / kappa (zero at

@@ -41,11 +41,11 @@ namespace Spheroid
     {
     public:
       /// @p cross_section: A0 in 3D [m^2], the width W0 in 2D [m].
-      HomogeneousCompression(const MaterialParameters &     material,
+      HomogeneousCompression(const MaterialParameters       &material,
                              const Loading::LoadingSchedule &schedule,
-                             const bool                     plane_strain,
-                             const double                   initial_height,
-                             const double                   cross_section);
+                             const bool                      plane_strain,
+                             const double                    initial_height,
+                             const double                    cross_section);
 
       /// The solution at the given (increasing) times.
       std::vector<HomogeneousState>
