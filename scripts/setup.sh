@@ -20,6 +20,7 @@ fi
 # Running MPI programs as root (containers, CI) needs Open MPI's consent.
 export OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1
 
-cmake -S . -B build -DCMAKE_BUILD_TYPE=Release >build-configure.log 2>&1 || {
-  cat build-configure.log; exit 1; }
+mkdir -p build
+cmake -S . -B build -DCMAKE_BUILD_TYPE=Release >build/configure.log 2>&1 || {
+  cat build/configure.log; exit 1; }
 cmake --build build -j "$(nproc)"
