@@ -24,7 +24,11 @@
 #include <sstream>
 #include <vector>
 
+#include "check_tools.h"
+
 using namespace dealii;
+using UnitTest::check;
+using UnitTest::rounded;
 using namespace Spheroid::Loading;
 
 namespace
@@ -33,13 +37,6 @@ namespace
   const double t_c = 36;
   const double t_h = 96; // end of the hold
 
-  std::string
-  rounded(const double x)
-  {
-    std::ostringstream s;
-    s << std::setprecision(6) << (std::abs(x) < 1e-12 ? 0. : x);
-    return s.str();
-  }
 
   std::string
   scientific(const double x)
@@ -49,13 +46,6 @@ namespace
     return s.str();
   }
 
-  void
-  check(const std::string &what, const bool ok, const std::string &detail = "")
-  {
-    deallog << what << ": "
-            << (ok ? "yes" : (detail.empty() ? "no" : "no, " + detail))
-            << std::endl;
-  }
 
   std::string
   release_name(const Release release)

@@ -22,36 +22,17 @@
 #include <iomanip>
 #include <sstream>
 
+#include "check_tools.h"
+
 using namespace dealii;
+using UnitTest::check;
+using UnitTest::rounded;
 using namespace Spheroid::Contact;
 
 namespace
 {
-  std::string
-  rounded(const double x)
-  {
-    std::ostringstream s;
-    s << std::setprecision(6) << x;
-    return s.str();
-  }
 
-  void
-  check(const std::string &what, const double error, const double tolerance)
-  {
-    std::ostringstream s;
-    s << what << " (error < " << tolerance << "): ";
-    if (error < tolerance)
-      s << "yes";
-    else
-      s << "no, error " << error;
-    deallog << s.str() << std::endl;
-  }
 
-  void
-  check(const std::string &what, const bool ok)
-  {
-    deallog << what << ": " << (ok ? "yes" : "no") << std::endl;
-  }
 
   // The penalty energy whose negative gradient the traction must be.
   template <int dim>

@@ -36,31 +36,17 @@
 #include <sstream>
 #include <vector>
 
+#include "check_tools.h"
+
 using namespace dealii;
+using UnitTest::check;
+using UnitTest::rounded;
 using namespace Spheroid;
 using namespace Spheroid::Solid;
 
 namespace
 {
-  std::string
-  rounded(const double x)
-  {
-    std::ostringstream s;
-    s << std::setprecision(6) << x;
-    return s.str();
-  }
 
-  void
-  check(const std::string &what, const double error, const double tolerance)
-  {
-    std::ostringstream s;
-    s << what << " (error < " << tolerance << "): ";
-    if (error < tolerance)
-      s << "yes";
-    else
-      s << "no, error " << error;
-    deallog << s.str() << std::endl;
-  }
 
   double
   relative_error(const double value, const double reference)
