@@ -45,7 +45,11 @@ namespace Spheroid
         , old_face_displacements(face_quadrature.size())
         , spatial_gradients(fe.n_dofs_per_cell())
         , shape_values(fe.n_dofs_per_cell())
-      {}
+        , components(fe.n_dofs_per_cell())
+      {
+        for (unsigned int i = 0; i < fe.n_dofs_per_cell(); ++i)
+          components[i] = fe.system_to_component_index(i).first;
+      }
 
       ScratchData(const ScratchData &other)
         : ScratchData(other.fe_values.get_mapping(),
@@ -62,6 +66,10 @@ namespace Spheroid
       std::vector<Tensor<1, dim>> old_face_displacements;
       std::vector<Tensor<1, dim>> spatial_gradients;
       std::vector<double>         shape_values;
+      /// Vector component of each shape function (dim = pressure).
+      std::vector<unsigned int> components;
+      /// Displacement shape functions that live on the current face.
+      std::vector<unsigned int> face_dofs;
     };
 
 
@@ -137,7 +145,7 @@ namespace Spheroid
           const double constraint = law.pressure_constraint(J, p);
           for (unsigned int i = 0; i < n_dofs; ++i)
             {
-              const unsigned int    ci = fe.system_to_component_index(i).first;
+              const unsigned int    ci = scratch.components[i];
               const Tensor<1, dim> &gi = scratch.spatial_gradients[i];
               if (ci < dim)
                 copy.cell_rhs(i) -= (tau * gi)[ci] * JxW;
@@ -149,7 +157,7 @@ namespace Spheroid
               const Tensor<1, dim> tau_gi = tau * gi;
               for (unsigned int j = 0; j <= i; ++j)
                 {
-                  const unsigned int cj = fe.system_to_component_index(j).first;
+                  const unsigned int    cj = scratch.components[j];
                   const Tensor<1, dim> &gj = scratch.spatial_gradients[j];
                   double                value;
                   if (ci < dim && cj < dim)
@@ -190,7 +198,13 @@ namespace Spheroid
             if (sticking)
               scratch.fe_face_values[displacement].get_function_values(
                 old_solution, scratch.old_face_displacements);
-            const auto         surface  = surface_history.get_data(cell);
+            const auto surface = surface_history.get_data(cell);
+            // Only the displacement shape functions of this face see the
+            // plate.
+            scratch.face_dofs.clear();
+            for (unsigned int i = 0; i < n_dofs; ++i)
+              if (scratch.components[i] < dim && fe.has_support_on_face(i, f))
+                scratch.face_dofs.push_back(i);
             const unsigned int n_face_q = face_quadrature.size();
 
             for (const unsigned int q :
@@ -226,22 +240,18 @@ namespace Spheroid
                           -plate.side * response.traction[dim - 1] * JxW;
                         copy.measures.contact_area += JxW;
                       }
-                    for (unsigned int i = 0; i < n_dofs; ++i)
+                    for (const unsigned int i : scratch.face_dofs)
                       {
-                        const unsigned int ci =
-                          fe.system_to_component_index(i).first;
-                        if (ci >= dim)
-                          continue;
-                        const double phi_i =
+                        const unsigned int ci = scratch.components[i];
+                        const double       phi_i =
                           scratch.fe_face_values.shape_value(i, q);
                         copy.cell_rhs(i) += response.traction[ci] * phi_i * JxW;
                         if (!with_matrix)
                           continue;
-                        for (unsigned int j = 0; j < n_dofs; ++j)
+                        for (const unsigned int j : scratch.face_dofs)
                           {
-                            const unsigned int cj =
-                              fe.system_to_component_index(j).first;
-                            if (cj >= dim || response.stiffness[ci][cj] == 0)
+                            const unsigned int cj = scratch.components[j];
+                            if (response.stiffness[ci][cj] == 0)
                               continue;
                             copy.cell_matrix(i, j) -=
                               response.stiffness[ci][cj] * phi_i *
