@@ -422,7 +422,8 @@ namespace Spheroid
       const double tolerance =
         std::max(parameters.relative_tolerance * initial_residual,
                  parameters.absolute_tolerance * force_scale);
-      history_line << "|R|/G0R^2 = " << residual / force_scale;
+      history_line << (dim == 3 ? "|R|/(G0 R^2) = " : "|R|/(G0 R) = ")
+                   << residual / force_scale << ", then relative:";
 
       for (unsigned int iteration = 0;; ++iteration)
         {
