@@ -59,12 +59,14 @@ namespace
     const Spheroid::RunSummary summary = simulator.run();
     if (print)
       {
+        // 2D forces are per unit depth.
+        const char *force_unit = (dim == 2 ? " uN/m" : " uN");
         std::cout << std::setprecision(4) << "\nSummary: " << summary.n_steps
                   << " steps to t = " << summary.final_time << " s\n"
                   << "  peak force             " << 1e6 * summary.peak_force
-                  << " uN\n"
+                  << force_unit << "\n"
                   << "  force at end of hold   "
-                  << 1e6 * summary.force_at_end_of_hold << " uN\n"
+                  << 1e6 * summary.force_at_end_of_hold << force_unit << "\n"
                   << "  height at the end      " << 1e6 * summary.final_height
                   << " um\n";
         std::cout << "Results: " << prm.get("Output directory")

@@ -172,7 +172,8 @@ namespace Spheroid
          << Loading::LoadingSchedule::phase_name(schedule.phase(t))
          << "  force = " << std::setprecision(3)
          << 1e6 * statistics->last_value("force")
-         << " uN  height = " << 1e6 * statistics->last_value("height")
+         << (dim == 2 ? " uN/m" : " uN")
+         << "  height = " << 1e6 * statistics->last_value("height")
          << " um  newton " << status.n_nonlinear_iterations << ": "
          << status.summary;
     pcout << line.str() << std::endl;
