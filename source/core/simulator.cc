@@ -21,7 +21,7 @@ namespace Spheroid
     Loading::LoadingSchedule::declare_parameters(prm);
     Contact::ContactParameters::declare_parameters(prm);
     MaterialParameters::declare_parameters(prm);
-    Output::FieldOutput::declare_parameters(prm);
+    IO::FieldOutput::declare_parameters(prm);
     Solid::SolidModel<3>::declare_parameters(prm);
   }
 
@@ -74,7 +74,7 @@ namespace Spheroid
     check_consistency();
 
     prepare_output_directory(run_parameters.output_directory, mpi_communicator);
-    statistics = std::make_unique<Output::StatisticsTable>(
+    statistics = std::make_unique<IO::StatisticsTable>(
       run_parameters.output_directory + "/statistics.csv", mpi_communicator);
 
     AssertThrow(run_parameters.model == "solid",

@@ -529,7 +529,7 @@ namespace Spheroid
 
     template <int dim>
     void
-    SolidModel<dim>::add_statistics(Output::StatisticsTable &statistics)
+    SolidModel<dim>::add_statistics(IO::StatisticsTable &statistics)
     {
       const Geometry::SampleGeometry<dim> &geometry = context.geometry;
       statistics.add_value("height", current_height());

@@ -62,7 +62,7 @@ main(int argc, char **argv)
                                  5e-3);
 
   deallog << "rectangle, alpha = 1" << std::endl;
-  const Spheroid::Output::StatisticsData elastic =
+  const Spheroid::IO::StatisticsData elastic =
     Testing::run_scene(rectangle_scene + R"(
       set Output directory = rectangle-elastic
       subsection Loading

@@ -52,7 +52,7 @@ main(int argc, char **argv)
 
   // alpha = 1: no relaxation, the force follows the neo-Hookean spring.
   deallog << "cube, alpha = 1" << std::endl;
-  const Spheroid::Output::StatisticsData elastic = Testing::run_scene(R"(
+  const Spheroid::IO::StatisticsData elastic = Testing::run_scene(R"(
     set Dimension = 3
     set Output directory = cube-elastic
     subsection Geometry
@@ -75,8 +75,8 @@ main(int argc, char **argv)
       set Write fields = false
     end
   )");
-  const double        G0 = 9e3 / 3, A0 = 4 * R * R, H0 = 2 * R;
-  std::vector<double> neo_hookean;
+  const double                       G0 = 9e3 / 3, A0 = 4 * R * R, H0 = 2 * R;
+  std::vector<double>                neo_hookean;
   for (const double t : elastic.column("time"))
     {
       const double L = 1 - 3e-6 * std::min(t, 36.) / H0;

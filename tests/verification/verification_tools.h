@@ -9,8 +9,8 @@
 
 #include <spheroid/core/material_parameters.h>
 #include <spheroid/core/simulator.h>
+#include <spheroid/io/statistics_table.h>
 #include <spheroid/loading/loading_schedule.h>
-#include <spheroid/output/statistics_table.h>
 #include <spheroid/verification/homogeneous_compression.h>
 
 #include <algorithm>
@@ -32,7 +32,7 @@ namespace Testing
   }
 
   /// Runs the scene and returns its statistics.csv.
-  inline Spheroid::Output::StatisticsData
+  inline Spheroid::IO::StatisticsData
   run_scene(const std::string &prm_text)
   {
     ParameterHandler prm;
@@ -41,8 +41,8 @@ namespace Testing
       Spheroid::Simulator<2>(prm, MPI_COMM_WORLD).run();
     else
       Spheroid::Simulator<3>(prm, MPI_COMM_WORLD).run();
-    return Spheroid::Output::read_statistics(prm.get("Output directory") +
-                                             "/statistics.csv");
+    return Spheroid::IO::read_statistics(prm.get("Output directory") +
+                                         "/statistics.csv");
   }
 
   /// Largest |a_i - b_i| over the rows, divided by @p scale.
@@ -79,7 +79,7 @@ namespace Testing
                         const double       force_bound,
                         const double       height_bound)
   {
-    const Spheroid::Output::StatisticsData statistics = run_scene(prm_text);
+    const Spheroid::IO::StatisticsData statistics = run_scene(prm_text);
 
     ParameterHandler prm;
     parse(prm, prm_text);

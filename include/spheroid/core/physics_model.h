@@ -2,7 +2,7 @@
 #define spheroid_core_physics_model_h
 
 #include <spheroid/core/simulation_context.h>
-#include <spheroid/output/statistics_table.h>
+#include <spheroid/io/statistics_table.h>
 
 #include <string>
 
@@ -51,7 +51,7 @@ namespace Spheroid
     /// Adds the columns of the current state (time excluded) to the row
     /// being built: at least height, force and volume.
     virtual void
-    add_statistics(Output::StatisticsTable &statistics) = 0;
+    add_statistics(IO::StatisticsTable &statistics) = 0;
 
     /// Writes the fields of the current state at time @p t.
     virtual void

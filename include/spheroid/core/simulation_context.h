@@ -9,8 +9,8 @@
 #include <spheroid/core/material_parameters.h>
 #include <spheroid/core/run_parameters.h>
 #include <spheroid/geometry/sample_geometry.h>
+#include <spheroid/io/field_output.h>
 #include <spheroid/loading/loading_schedule.h>
-#include <spheroid/output/field_output.h>
 
 namespace Spheroid
 {
@@ -29,7 +29,7 @@ namespace Spheroid
     const Geometry::SampleGeometry<dim>               &geometry;
     const Contact::ContactParameters                  &contact;
     dealii::parallel::distributed::Triangulation<dim> &triangulation;
-    Output::FieldOutput                               &field_output;
+    IO::FieldOutput                                   &field_output;
     dealii::TimerOutput                               &timer;
     const dealii::ConditionalOStream                  &pcout;
   };

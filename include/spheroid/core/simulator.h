@@ -11,9 +11,9 @@
 #include <spheroid/core/physics_model.h>
 #include <spheroid/core/run_parameters.h>
 #include <spheroid/geometry/sample_geometry.h>
+#include <spheroid/io/field_output.h>
+#include <spheroid/io/statistics_table.h>
 #include <spheroid/loading/loading_schedule.h>
-#include <spheroid/output/field_output.h>
-#include <spheroid/output/statistics_table.h>
 
 #include <memory>
 
@@ -73,11 +73,11 @@ namespace Spheroid
     Loading::LoadingSchedule      schedule;
     Geometry::SampleGeometry<dim> geometry;
     Contact::ContactParameters    contact;
-    Output::FieldOutput           field_output;
+    IO::FieldOutput               field_output;
 
     dealii::parallel::distributed::Triangulation<dim> triangulation;
     std::unique_ptr<PhysicsModel<dim>>                model;
-    std::unique_ptr<Output::StatisticsTable>          statistics;
+    std::unique_ptr<IO::StatisticsTable>              statistics;
     RunSummary                                        summary;
   };
 } // namespace Spheroid

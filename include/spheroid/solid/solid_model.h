@@ -96,7 +96,7 @@ namespace Spheroid
       void
       reject_time_step() override;
       void
-      add_statistics(Output::StatisticsTable &statistics) override;
+      add_statistics(IO::StatisticsTable &statistics) override;
       void
       write_fields(const double t) override;
 

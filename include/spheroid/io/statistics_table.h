@@ -1,5 +1,5 @@
-#ifndef spheroid_output_statistics_table_h
-#define spheroid_output_statistics_table_h
+#ifndef spheroid_io_statistics_table_h
+#define spheroid_io_statistics_table_h
 
 #include <deal.II/base/mpi.h>
 
@@ -9,7 +9,7 @@
 
 namespace Spheroid
 {
-  namespace Output
+  namespace IO
   {
     /**
      * The rows of statistics.csv: one row per accepted step, columns in the
@@ -71,7 +71,7 @@ namespace Spheroid
     /// line on a malformed file.
     StatisticsData
     read_statistics(const std::string &filename);
-  } // namespace Output
+  } // namespace IO
 } // namespace Spheroid
 
 #endif

@@ -1,7 +1,7 @@
 #include <deal.II/base/exceptions.h>
 #include <deal.II/base/utilities.h>
 
-#include <spheroid/output/statistics_table.h>
+#include <spheroid/io/statistics_table.h>
 
 #include <algorithm>
 #include <cmath>
@@ -12,7 +12,7 @@
 
 namespace Spheroid
 {
-  namespace Output
+  namespace IO
   {
     StatisticsTable::StatisticsTable(const std::string &filename,
                                      const MPI_Comm     mpi_communicator)
@@ -144,5 +144,5 @@ namespace Spheroid
         }
       return data;
     }
-  } // namespace Output
+  } // namespace IO
 } // namespace Spheroid

@@ -1,12 +1,12 @@
 #include <deal.II/base/data_out_base.h>
 
-#include <spheroid/output/field_output.h>
+#include <spheroid/io/field_output.h>
 
 #include <fstream>
 
 namespace Spheroid
 {
-  namespace Output
+  namespace IO
   {
     void
     FieldOutput::declare_parameters(dealii::ParameterHandler &prm)
@@ -84,5 +84,5 @@ namespace Spheroid
                        double,
                        const std::string &,
                        MPI_Comm);
-  } // namespace Output
+  } // namespace IO
 } // namespace Spheroid

@@ -1,5 +1,5 @@
-#ifndef spheroid_output_field_output_h
-#define spheroid_output_field_output_h
+#ifndef spheroid_io_field_output_h
+#define spheroid_io_field_output_h
 
 #include <deal.II/base/mpi.h>
 #include <deal.II/base/parameter_handler.h>
@@ -11,7 +11,7 @@
 
 namespace Spheroid
 {
-  namespace Output
+  namespace IO
   {
     /**
      * Writes the fields of a model for ParaView: one solution-NNNN.pvtu (with
@@ -47,7 +47,7 @@ namespace Spheroid
       std::vector<std::pair<double, std::string>> records;
       double                                      last_output_time = -1e300;
     };
-  } // namespace Output
+  } // namespace IO
 } // namespace Spheroid
 
 #endif
