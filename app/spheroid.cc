@@ -60,13 +60,19 @@ namespace
     if (print)
       {
         // 2D forces are per unit depth.
-        const char *force_unit = (dim == 2 ? " uN/m" : " uN");
+        const char        *force_unit = (dim == 2 ? " uN/m" : " uN");
+        std::ostringstream end_of_hold_force;
+        end_of_hold_force << std::setprecision(4);
+        if (summary.hold_completed)
+          end_of_hold_force << 1e6 * summary.force_at_end_of_hold << force_unit;
+        else
+          end_of_hold_force << "(the run ends before the hold does)";
         std::cout << std::setprecision(4) << "\nSummary: " << summary.n_steps
                   << " steps to t = " << summary.final_time << " s\n"
                   << "  peak force             " << 1e6 * summary.peak_force
                   << force_unit << "\n"
-                  << "  force at end of hold   "
-                  << 1e6 * summary.force_at_end_of_hold << force_unit << "\n"
+                  << "  force at end of hold   " << end_of_hold_force.str()
+                  << "\n"
                   << "  height at the end      " << 1e6 * summary.final_height
                   << " um\n";
         std::cout << "Results: " << prm.get("Output directory")

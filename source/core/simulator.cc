@@ -146,12 +146,14 @@ namespace Spheroid
     statistics->add_value("wall_time", wall_clock.wall_time());
     statistics->finish_row();
 
-    const double force                   = statistics->last_value("force");
-    summary.peak_force                   = std::max(summary.peak_force, force);
-    const std::vector<double> boundaries = schedule.phase_boundaries();
+    const double force       = statistics->last_value("force");
+    summary.peak_force       = std::max(summary.peak_force, force);
     const double end_of_hold = schedule.compression_time + schedule.hold_time;
     if (std::abs(t - end_of_hold) < 1e-9 * schedule.end_time)
-      summary.force_at_end_of_hold = force;
+      {
+        summary.force_at_end_of_hold = force;
+        summary.hold_completed       = true;
+      }
     summary.final_height = statistics->last_value("height");
     summary.final_time   = t;
   }

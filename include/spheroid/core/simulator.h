@@ -22,10 +22,11 @@ namespace Spheroid
   /// The figures a user wants at the end of a run.
   struct RunSummary
   {
-    double       peak_force           = 0; ///< [N]
-    double       force_at_end_of_hold = 0; ///< [N]
-    double       final_height         = 0; ///< [m]
-    double       final_time           = 0; ///< [s]
+    double       peak_force           = 0;     ///< [N]
+    double       force_at_end_of_hold = 0;     ///< [N]
+    bool         hold_completed       = false; ///< reached the end of the hold
+    double       final_height         = 0;     ///< [m]
+    double       final_time           = 0;     ///< [s]
     unsigned int n_steps              = 0;
   };
 
