@@ -4,6 +4,7 @@
 #include <deal.II/dofs/dof_renumbering.h>
 #include <deal.II/dofs/dof_tools.h>
 #include <deal.II/fe/fe_q.h>
+#include <deal.II/fe/mapping_q.h>
 #include <deal.II/lac/sparsity_tools.h>
 #include <deal.II/lac/trilinos_solver.h>
 
@@ -131,6 +132,8 @@ namespace Spheroid
     SolidModel<dim>::setup()
     {
       const MPI_Comm comm = context.mpi_communicator;
+      mapping.initialize(MappingQ<dim>(parameters.displacement_degree),
+                         context.triangulation);
       dof_handler.distribute_dofs(fe);
       // Displacements before pressures on each rank: the component blocks
       // stay visible in the matrix.

@@ -6,7 +6,7 @@
 #include <deal.II/base/quadrature_point_data.h>
 #include <deal.II/dofs/dof_handler.h>
 #include <deal.II/fe/fe_system.h>
-#include <deal.II/fe/mapping_q.h>
+#include <deal.II/fe/mapping_q_cache.h>
 #include <deal.II/lac/affine_constraints.h>
 #include <deal.II/lac/trilinos_sparse_matrix.h>
 #include <deal.II/lac/trilinos_vector.h>
@@ -142,9 +142,12 @@ namespace Spheroid
       SolidSolverParameters  parameters;
       ViscoelasticLaw<dim>   law;
 
-      dealii::FESystem<dim>             fe;
-      dealii::DoFHandler<dim>           dof_handler;
-      dealii::MappingQ<dim>             mapping;
+      dealii::FESystem<dim>   fe;
+      dealii::DoFHandler<dim> dof_handler;
+      /// Degree-k mapping of the reference mesh, with its support points
+      /// computed once: the manifolds (transfinite interpolation inside the
+      /// sphere) are too expensive to ask at every assembly.
+      dealii::MappingQCache<dim>        mapping;
       dealii::QGauss<dim>               quadrature;
       dealii::QGauss<dim - 1>           face_quadrature;
       dealii::IndexSet                  locally_owned_dofs;
