@@ -39,12 +39,6 @@ namespace Spheroid
       double
       last_value(const std::string &column) const;
 
-      unsigned int
-      n_rows() const
-      {
-        return rows.size();
-      }
-
     private:
       void
       write() const;
