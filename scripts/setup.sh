@@ -5,7 +5,11 @@
 set -euo pipefail
 cd "$(dirname "$0")/.."
 
-packages=(libdeal.ii-dev cmake make g++ numdiff openmpi-bin ccache)
+# libopenblas0-pthread: the sparse direct solver (MUMPS) spends its time in
+# dense BLAS kernels, and the optimised BLAS makes each factorisation about
+# five times faster than Debian's reference BLAS (it takes over libblas.so.3
+# through update-alternatives).
+packages=(libdeal.ii-dev cmake make g++ numdiff openmpi-bin ccache libopenblas0-pthread)
 missing=()
 for p in "${packages[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")

@@ -16,6 +16,7 @@
 #include <spheroid/solid/solid_model.h>
 
 #include <algorithm>
+#include <array>
 
 namespace Spheroid
 {
@@ -43,12 +44,22 @@ namespace Spheroid
         , pressures(quadrature.size())
         , face_displacements(face_quadrature.size())
         , old_face_displacements(face_quadrature.size())
-        , spatial_gradients(fe.n_dofs_per_cell())
-        , shape_values(fe.n_dofs_per_cell())
         , components(fe.n_dofs_per_cell())
+        , node_dofs(fe.base_element(0).n_dofs_per_cell())
+        , node_gradients(node_dofs.size())
+        , node_stress_gradients(node_dofs.size())
+        , pressure_values(0)
       {
         for (unsigned int i = 0; i < fe.n_dofs_per_cell(); ++i)
-          components[i] = fe.system_to_component_index(i).first;
+          {
+            const auto [component, index] = fe.system_to_component_index(i);
+            components[i]                 = component;
+            if (component < dim)
+              node_dofs[index][component] = i;
+            else
+              pressure_dofs.push_back(i);
+          }
+        pressure_values.resize(pressure_dofs.size());
       }
 
       ScratchData(const ScratchData &other)
@@ -64,10 +75,17 @@ namespace Spheroid
       std::vector<double>         pressures;
       std::vector<Tensor<1, dim>> face_displacements;
       std::vector<Tensor<1, dim>> old_face_displacements;
-      std::vector<Tensor<1, dim>> spatial_gradients;
-      std::vector<double>         shape_values;
       /// Vector component of each shape function (dim = pressure).
       std::vector<unsigned int> components;
+      /// The displacement shape functions of node I are node_dofs[I][0..dim):
+      /// they share one scalar shape function, so the kernel works on nodes.
+      std::vector<std::array<unsigned int, dim>> node_dofs;
+      std::vector<unsigned int>                  pressure_dofs;
+      /// Per quadrature point: spatial gradient g_I = Grad N_I F^-1 of each
+      /// node's scalar shape function, tau g_I, and the pressure shape values.
+      std::vector<Tensor<1, dim>> node_gradients;
+      std::vector<Tensor<1, dim>> node_stress_gradients;
+      std::vector<double>         pressure_values;
       /// Displacement shape functions that live on the current face.
       std::vector<unsigned int> face_dofs;
     };
@@ -135,53 +153,84 @@ namespace Spheroid
           const double JxW = scratch.fe_values.JxW(q);
           copy.measures.volume += J * JxW;
 
-          for (unsigned int i = 0; i < n_dofs; ++i)
+          const unsigned int n_nodes = scratch.node_dofs.size();
+          for (unsigned int I = 0; I < n_nodes; ++I)
             {
-              scratch.spatial_gradients[i] =
-                scratch.fe_values.shape_grad(i, q) * F_inv;
-              scratch.shape_values[i] = scratch.fe_values.shape_value(i, q);
+              scratch.node_gradients[I] =
+                scratch.fe_values.shape_grad(scratch.node_dofs[I][0], q) *
+                F_inv;
+              scratch.node_stress_gradients[I] =
+                tau * scratch.node_gradients[I];
             }
+          for (unsigned int P = 0; P < scratch.pressure_dofs.size(); ++P)
+            scratch.pressure_values[P] =
+              scratch.fe_values.shape_value(scratch.pressure_dofs[P], q);
 
           const double constraint = law.pressure_constraint(J, p);
-          for (unsigned int i = 0; i < n_dofs; ++i)
-            {
-              const unsigned int    ci = scratch.components[i];
-              const Tensor<1, dim> &gi = scratch.spatial_gradients[i];
-              if (ci < dim)
-                copy.cell_rhs(i) -= (tau * gi)[ci] * JxW;
-              else
-                copy.cell_rhs(i) += scratch.shape_values[i] * constraint * JxW;
+          for (unsigned int I = 0; I < n_nodes; ++I)
+            for (unsigned int a = 0; a < dim; ++a)
+              copy.cell_rhs(scratch.node_dofs[I][a]) -=
+                scratch.node_stress_gradients[I][a] * JxW;
+          for (unsigned int P = 0; P < scratch.pressure_dofs.size(); ++P)
+            copy.cell_rhs(scratch.pressure_dofs[P]) +=
+              scratch.pressure_values[P] * constraint * JxW;
+          if (!with_matrix)
+            continue;
 
-              if (!with_matrix)
-                continue;
-              const Tensor<1, dim> tau_gi = tau * gi;
-              for (unsigned int j = 0; j <= i; ++j)
+          // Displacement block, node pair by node pair (K <= I; the rest by
+          // symmetry below):
+          //   K_IaKb = (mu + pJ) gI_b gK_a - pJ gI_a gK_b
+          //            + delta_ab ((mu + pJ) gI.gK + (tau gI).gK).
+          const double mu_pJ = (mu + pJ) * JxW;
+          const double pJ_w  = pJ * JxW;
+          for (unsigned int I = 0; I < n_nodes; ++I)
+            {
+              const Tensor<1, dim> &gI  = scratch.node_gradients[I];
+              const Tensor<1, dim> &tgI = scratch.node_stress_gradients[I];
+              const auto           &dI  = scratch.node_dofs[I];
+              for (unsigned int K = 0; K <= I; ++K)
                 {
-                  const unsigned int    cj = scratch.components[j];
-                  const Tensor<1, dim> &gj = scratch.spatial_gradients[j];
-                  double                value;
-                  if (ci < dim && cj < dim)
-                    {
-                      value =
-                        (mu + pJ) * gi[cj] * gj[ci] - pJ * gi[ci] * gj[cj];
-                      if (ci == cj)
-                        value += (mu + pJ) * (gi * gj) + tau_gi * gj;
-                    }
-                  else if (ci < dim)
-                    value = -J * gi[ci] * scratch.shape_values[j];
-                  else if (cj < dim)
-                    value = -J * gj[cj] * scratch.shape_values[i];
-                  else
-                    value = -law.inverse_volumetric_modulus *
-                            scratch.shape_values[i] * scratch.shape_values[j];
-                  copy.cell_matrix(i, j) += value * JxW;
+                  const Tensor<1, dim> &gK = scratch.node_gradients[K];
+                  const auto           &dK = scratch.node_dofs[K];
+                  const double diagonal = mu_pJ * (gI * gK) + (tgI * gK) * JxW;
+                  for (unsigned int a = 0; a < dim; ++a)
+                    for (unsigned int b = 0; b < dim; ++b)
+                      copy.cell_matrix(dI[a], dK[b]) +=
+                        mu_pJ * gI[b] * gK[a] - pJ_w * gI[a] * gK[b] +
+                        (a == b ? diagonal : 0.);
+                }
+              // Displacement-pressure coupling: -J div(delta_u) delta_p.
+              for (unsigned int P = 0; P < scratch.pressure_dofs.size(); ++P)
+                {
+                  const double coupling = -J * scratch.pressure_values[P] * JxW;
+                  for (unsigned int a = 0; a < dim; ++a)
+                    copy.cell_matrix(scratch.pressure_dofs[P], dI[a]) +=
+                      coupling * gI[a];
                 }
             }
+          for (unsigned int P = 0; P < scratch.pressure_dofs.size(); ++P)
+            for (unsigned int Q = 0; Q <= P; ++Q)
+              copy.cell_matrix(scratch.pressure_dofs[P],
+                               scratch.pressure_dofs[Q]) -=
+                law.inverse_volumetric_modulus * scratch.pressure_values[P] *
+                scratch.pressure_values[Q] * JxW;
         }
+
+      // Fill the upper part from the lower one, where "lower" orders the
+      // displacement nodes first and the pressure dofs after them.
       if (with_matrix)
-        for (unsigned int i = 0; i < n_dofs; ++i)
-          for (unsigned int j = i + 1; j < n_dofs; ++j)
-            copy.cell_matrix(i, j) = copy.cell_matrix(j, i);
+        {
+          std::vector<unsigned int> order(n_dofs);
+          for (unsigned int I = 0; I < scratch.node_dofs.size(); ++I)
+            for (unsigned int a = 0; a < dim; ++a)
+              order[scratch.node_dofs[I][a]] = I;
+          for (unsigned int P = 0; P < scratch.pressure_dofs.size(); ++P)
+            order[scratch.pressure_dofs[P]] = scratch.node_dofs.size() + P;
+          for (unsigned int i = 0; i < n_dofs; ++i)
+            for (unsigned int j = 0; j < n_dofs; ++j)
+              if (order[i] < order[j])
+                copy.cell_matrix(i, j) = copy.cell_matrix(j, i);
+        }
 
       // Rigid plates act on the free surface.
       if (plates.plates.empty() || !cell->at_boundary())

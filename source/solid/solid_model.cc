@@ -428,6 +428,15 @@ namespace Spheroid
       history_line << (dim == 3 ? "|R|/(G0 R^2) = " : "|R|/(G0 R) = ")
                    << residual / force_scale << ", then relative:";
 
+      // Converged: the residual is small, or it has reached its round-off
+      // floor (which grows with the penalty stiffness) while the updates
+      // have become negligible against the sample size.
+      const auto newton_converged = [&](const double residual_now) {
+        return residual_now <= tolerance ||
+               (last_update_size < 1e-11 * context.geometry.radius &&
+                residual_now < 1e-5 * initial_residual);
+      };
+
       for (unsigned int iteration = 0;; ++iteration)
         {
           if (!std::isfinite(residual))
@@ -435,12 +444,7 @@ namespace Spheroid
               status.summary = "non-finite residual or inverted element";
               return status;
             }
-          // Converged: the residual is small, or it has reached its
-          // round-off floor (which grows with the penalty stiffness) while the
-          // updates have become negligible against the sample size.
-          if (residual <= tolerance ||
-              (last_update_size < 1e-11 * context.geometry.radius &&
-               residual < 1e-5 * initial_residual))
+          if (newton_converged(residual))
             break;
           if (iteration == parameters.max_newton_iterations)
             {
@@ -452,8 +456,9 @@ namespace Spheroid
           solve_linear_system();
           ++status.n_nonlinear_iterations;
 
-          // Backtracking line search on the residual norm; the first trial
-          // assembles the tangent too, since it is usually accepted.
+          // Backtracking line search on the residual norm.  Trials assemble
+          // the residual only; the tangent follows once a trial is accepted
+          // and the iteration has not converged yet.
           Vector base(solution_owned);
           double step = 1, trial_residual = HUGE_VAL;
           for (unsigned int ls = 0;; ++ls)
@@ -461,15 +466,11 @@ namespace Spheroid
               Vector trial(base);
               trial.add(step, newton_update);
               set_solution(trial);
-              assemble(ls == 0);
+              assemble(false);
               trial_residual = measures.valid ? residual_norm() : HUGE_VAL;
               if (trial_residual < (1 - 1e-4 * step) * residual ||
                   ls == parameters.max_line_search_steps)
-                {
-                  if (ls > 0 && std::isfinite(trial_residual))
-                    assemble(true);
-                  break;
-                }
+                break;
               step *= 0.5;
             }
           residual         = trial_residual;
@@ -477,6 +478,8 @@ namespace Spheroid
           history_line << " " << residual / initial_residual;
           if (step < 1)
             history_line << "(ls " << step << ")";
+          if (std::isfinite(residual) && !newton_converged(residual))
+            assemble(true);
         }
 
       status.converged           = true;
