@@ -4,6 +4,7 @@
 #include <deal.II/base/symmetric_tensor.h>
 #include <deal.II/base/tensor.h>
 
+#include <spheroid/core/exponential_weights.h>
 #include <spheroid/core/material_parameters.h>
 
 #include <vector>
@@ -12,21 +13,8 @@ namespace Spheroid
 {
   namespace Solid
   {
-    /**
-     * Weights of the exact integral of dH/dt = (C^-1(t) - H)/tau over a step
-     * of length dt when C^-1 varies linearly in time over the step:
-     * H_new = decay H_old + weight_old C^-1_old + weight_new C^-1_new.
-     * Stable and exact for any dt/tau; see doc/solid-model.md.
-     */
-    struct ExponentialWeights
-    {
-      double decay;
-      double weight_old;
-      double weight_new;
-    };
-
-    ExponentialWeights
-    exponential_weights(const double dt, const double relaxation_time);
+    using Spheroid::exponential_weights;
+    using Spheroid::ExponentialWeights;
 
     /// History of one quadrature point at the start of a step.
     template <int dim>
