@@ -8,8 +8,6 @@
 #include <deal.II/lac/sparsity_tools.h>
 #include <deal.II/lac/trilinos_solver.h>
 
-#include <Amesos.h>
-#include <Epetra_LinearProblem.h>
 #include <deal.II/lac/trilinos_sparsity_pattern.h>
 #include <deal.II/numerics/data_out.h>
 #include <deal.II/numerics/data_postprocessor.h>
@@ -116,6 +114,7 @@ namespace Spheroid
       , mapping(parameters.displacement_degree)
       , quadrature(parameters.displacement_degree + 1)
       , face_quadrature(parameters.displacement_degree + 1)
+      , direct_solver(parameters.direct_solver, "Solid solver/Direct solver")
     {
       const double R = context.geometry.radius;
       // Forces are per unit depth in 2D.
@@ -357,30 +356,7 @@ namespace Spheroid
     SolidModel<dim>::solve_linear_system()
     {
       TimerOutput::Scope scope(context.timer, "linear solve");
-      // The sparsity pattern never changes after set-up, so the ordering and
-      // symbolic factorisation are done once and only the numeric
-      // factorisation is repeated.
-      if (!direct_solver)
-        {
-          linear_problem = std::make_unique<Epetra_LinearProblem>(
-            const_cast<Epetra_CrsMatrix *>(&system_matrix.trilinos_matrix()),
-            &newton_update.trilinos_vector(),
-            &system_rhs.trilinos_vector());
-          Amesos factory;
-          direct_solver.reset(
-            factory.Create(parameters.direct_solver.c_str(), *linear_problem));
-          AssertThrow(direct_solver != nullptr,
-                      ExcMessage("Solid solver/Direct solver: " +
-                                 parameters.direct_solver +
-                                 " is not available in this Trilinos."));
-          AssertThrow(direct_solver->SymbolicFactorization() == 0,
-                      ExcMessage("Symbolic factorisation failed."));
-        }
-      AssertThrow(direct_solver->NumericFactorization() == 0,
-                  ExcMessage("Numeric factorisation failed (singular "
-                             "tangent?)."));
-      AssertThrow(direct_solver->Solve() == 0,
-                  ExcMessage("Direct solve failed."));
+      direct_solver.solve(system_matrix, newton_update, system_rhs);
       constraints.distribute(newton_update);
       ++linear_iterations;
     }

@@ -11,12 +11,11 @@
 #include <deal.II/lac/trilinos_sparse_matrix.h>
 #include <deal.II/lac/trilinos_vector.h>
 
+#include <spheroid/core/direct_solver.h>
 #include <spheroid/core/physics_model.h>
 #include <spheroid/core/simulation_context.h>
 #include <spheroid/solid/viscoelastic_law.h>
 
-#include <Amesos_BaseSolver.h>
-#include <Epetra_LinearProblem.h>
 
 #include <memory>
 #include <string>
@@ -163,10 +162,9 @@ namespace Spheroid
       Vector old_solution;   ///< accepted state at t_n, ghosted
       Vector older_solution; ///< accepted state at t_{n-1}, ghosted
 
-      /// Direct solver on system_matrix, newton_update, system_rhs; made at
-      /// the first solve and kept, with its symbolic factorisation.
-      std::unique_ptr<Epetra_LinearProblem> linear_problem;
-      std::unique_ptr<Amesos_BaseSolver>    direct_solver;
+      /// Direct solver on system_matrix, with its symbolic factorisation
+      /// kept from the first solve.
+      DirectSolver direct_solver;
 
       dealii::CellDataStorage<CellIterator, QuadraturePointHistory<dim>>
         history;

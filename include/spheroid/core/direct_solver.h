@@ -1,0 +1,51 @@
+#ifndef spheroid_core_direct_solver_h
+#define spheroid_core_direct_solver_h
+
+#include <deal.II/lac/trilinos_sparse_matrix.h>
+#include <deal.II/lac/trilinos_vector.h>
+
+#include <Amesos_BaseSolver.h>
+#include <Epetra_LinearProblem.h>
+
+#include <memory>
+#include <string>
+
+namespace Spheroid
+{
+  /**
+   * A parallel sparse direct solver (Trilinos Amesos: MUMPS or KLU) bound to
+   * one matrix and one pair of vectors.  The sparsity pattern of a model's
+   * matrix is fixed between mesh changes, so the ordering and the symbolic
+   * factorisation are done at the first solve and kept; later solves repeat
+   * only the numeric factorisation.  Call reset() when the pattern changes.
+   */
+  class DirectSolver
+  {
+  public:
+    /// @p solver_name: "Amesos_Mumps" or "Amesos_Klu"; @p entry names the
+    /// parameter that chose it, for the error message.
+    DirectSolver(const std::string &solver_name, const std::string &entry);
+
+    /// Solves matrix x = rhs (owned vectors).
+    void
+    solve(const dealii::TrilinosWrappers::SparseMatrix &matrix,
+          dealii::TrilinosWrappers::MPI::Vector        &x,
+          const dealii::TrilinosWrappers::MPI::Vector  &rhs);
+
+    /// Forgets the factorisation (after a change of the sparsity pattern).
+    void
+    reset();
+
+  private:
+    std::string                           solver_name;
+    std::string                           entry;
+    std::unique_ptr<Epetra_LinearProblem> problem;
+    std::unique_ptr<Amesos_BaseSolver>    solver;
+    /// The objects the solver was bound to.
+    const void *bound_matrix = nullptr;
+    const void *bound_x      = nullptr;
+    const void *bound_rhs    = nullptr;
+  };
+} // namespace Spheroid
+
+#endif
