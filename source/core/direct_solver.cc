@@ -22,6 +22,7 @@ namespace Spheroid
     solver.reset();
     problem.reset();
     bound_matrix = bound_x = bound_rhs = nullptr;
+    factorised                         = false;
   }
 
 
@@ -29,7 +30,8 @@ namespace Spheroid
   void
   DirectSolver::solve(const TrilinosWrappers::SparseMatrix &matrix,
                       TrilinosWrappers::MPI::Vector        &x,
-                      const TrilinosWrappers::MPI::Vector  &rhs)
+                      const TrilinosWrappers::MPI::Vector  &rhs,
+                      const bool                            refactorise)
   {
     if (bound_matrix != &matrix || bound_x != &x || bound_rhs != &rhs)
       reset();
@@ -51,9 +53,13 @@ namespace Spheroid
         bound_x      = &x;
         bound_rhs    = &rhs;
       }
-    AssertThrow(solver->NumericFactorization() == 0,
-                ExcMessage("Numeric factorisation failed (singular "
-                           "matrix?)."));
+    if (refactorise || !factorised)
+      {
+        AssertThrow(solver->NumericFactorization() == 0,
+                    ExcMessage("Numeric factorisation failed (singular "
+                               "matrix?)."));
+        factorised = true;
+      }
     AssertThrow(solver->Solve() == 0, ExcMessage("Direct solve failed."));
   }
 } // namespace Spheroid

@@ -1,6 +1,7 @@
 #include <deal.II/base/mpi.h>
 
 #include <spheroid/core/simulator.h>
+#include <spheroid/fluid/fluid_model.h>
 #include <spheroid/solid/solid_model.h>
 
 #include <cmath>
@@ -23,6 +24,7 @@ namespace Spheroid
     MaterialParameters::declare_parameters(prm);
     IO::FieldOutput::declare_parameters(prm);
     Solid::SolidModel<3>::declare_parameters(prm);
+    Fluid::FluidModel<3>::declare_parameters(prm);
   }
 
 
@@ -77,9 +79,6 @@ namespace Spheroid
     statistics = std::make_unique<IO::StatisticsTable>(
       run_parameters.output_directory + "/statistics.csv", mpi_communicator);
 
-    AssertThrow(run_parameters.model == "solid",
-                ExcMessage("Model = fluid is not available yet; use "
-                           "Model = solid."));
     timer = std::make_unique<TimerOutput>(mpi_communicator,
                                           pcout,
                                           TimerOutput::never,
@@ -96,7 +95,10 @@ namespace Spheroid
                                          pcout};
     try
       {
-        model = std::make_unique<Solid::SolidModel<dim>>(context, prm);
+        if (run_parameters.model == "fluid")
+          model = std::make_unique<Fluid::FluidModel<dim>>(context, prm);
+        else
+          model = std::make_unique<Solid::SolidModel<dim>>(context, prm);
       }
     catch (...)
       {
@@ -206,7 +208,11 @@ namespace Spheroid
   {
     {
       TimerOutput::Scope scope(*timer, "setup");
-      geometry.create_sample_mesh(triangulation);
+      // The solid lives on the sample, the fluid on a box around it.
+      if (run_parameters.model == "fluid")
+        geometry.create_box_mesh(triangulation);
+      else
+        geometry.create_sample_mesh(triangulation);
       model->setup();
     }
 

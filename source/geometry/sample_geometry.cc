@@ -63,6 +63,18 @@ namespace Spheroid
                         Patterns::Double(0),
                         "Size of the region refined near each first-contact "
                         "point, as a multiple of Radius.");
+      prm.declare_entry("Box width",
+                        "2",
+                        Patterns::Double(1),
+                        "Fluid model: the box reaches this multiple of Radius "
+                        "sideways from the sample axis (the sample widens "
+                        "to about 1.45 Radius at 49 % compression).");
+      prm.declare_entry("Box margin",
+                        "0.25",
+                        Patterns::Double(0),
+                        "Fluid model: the box reaches this multiple of Radius "
+                        "beyond the plates' starting positions, so that the "
+                        "plate regions are never empty.");
       prm.leave_subsection();
     }
 
@@ -87,6 +99,8 @@ namespace Spheroid
       global_refinement         = prm.get_integer("Global refinement");
       contact_refinement_levels = prm.get_integer("Contact refinement levels");
       contact_refinement_radius = prm.get_double("Contact refinement radius");
+      box_width                 = prm.get_double("Box width");
+      box_margin                = prm.get_double("Box margin");
       prm.leave_subsection();
 
       AssertThrow(radius > 0, ExcMessage("Geometry/Radius must be positive."));
@@ -303,6 +317,60 @@ namespace Spheroid
                   cell->set_refine_flag();
           tria.execute_coarsening_and_refinement();
         }
+    }
+
+
+
+    template <int dim>
+    void
+    SampleGeometry<dim>::create_box_mesh(
+      parallel::distributed::Triangulation<dim> &tria) const
+    {
+      const double              cell = 0.25 * radius;
+      Point<dim>                lower, upper;
+      std::vector<unsigned int> repetitions(dim);
+      for (unsigned int d = 0; d < dim; ++d)
+        {
+          const double half =
+            (d == dim - 1 ? 0.5 * initial_height() + box_margin * radius :
+                            box_width * radius);
+          // Whole coarse cells: round the extent up to a multiple of them.
+          const unsigned int n = std::ceil(half / cell - 1e-9);
+          upper[d]             = n * cell;
+          lower[d]             = is_reduced() ? 0 : -upper[d];
+          repetitions[d]       = is_reduced() ? n : 2 * n;
+        }
+      Triangulation<dim> coarse;
+      GridGenerator::subdivided_hyper_rectangle(coarse,
+                                                repetitions,
+                                                lower,
+                                                upper);
+      set_boundary_ids(coarse);
+      tria.copy_triangulation(coarse);
+      tria.refine_global(global_refinement);
+    }
+
+
+
+    template <int dim>
+    double
+    SampleGeometry<dim>::signed_distance(const Point<dim> &x) const
+    {
+      if (shape == Shape::sphere)
+        return x.norm() - radius;
+      // Cylinder (3D): radial and axial distances; box: the largest of the
+      // distances to the face planes.  Exact inside and near the faces.
+      const double axial = std::abs(x[dim - 1]) - 0.5 * height;
+      if (shape == Shape::cylinder && dim == 3)
+        {
+          Point<dim> radial = x;
+          radial[dim - 1]   = 0;
+          return std::max(radial.norm() - radius, axial);
+        }
+      double distance = axial;
+      for (unsigned int d = 0; d + 1 < dim; ++d)
+        distance = std::max(distance, std::abs(x[d]) - radius);
+      return distance;
     }
 
 

@@ -70,7 +70,8 @@ namespace Testing
   }
 
   /// Compares a homogeneous compression run with the exact solution of
-  /// Verification::HomogeneousCompression: force error relative to the peak
+  /// Verification::HomogeneousCompression (of the solid's or the fluid's law,
+  /// as the scene's Model says): force error relative to the peak
   /// force, height error relative to the initial height, volume change.
   inline void
   check_homogeneous_run(const std::string &prm_text,
@@ -92,9 +93,13 @@ namespace Testing
     prm.leave_subsection();
 
     const std::vector<double> &times = statistics.column("time");
-    const auto                 exact =
-      Spheroid::Verification::HomogeneousCompression(
-        material, schedule, plane_strain, height, cross_section)
+    using Spheroid::Verification::HomogeneousCompression;
+    const auto exact =
+      (prm.get("Model") == "fluid" ?
+         HomogeneousCompression::for_fluid(
+           material, schedule, plane_strain, height, cross_section) :
+         HomogeneousCompression(
+           material, schedule, plane_strain, height, cross_section))
         .solve(times);
     std::vector<double> exact_force, exact_height;
     for (const auto &state : exact)
@@ -104,6 +109,12 @@ namespace Testing
       }
     const double peak =
       *std::max_element(exact_force.begin(), exact_force.end());
+    // On the screen (not compared): the two curves every 12 s.
+    for (unsigned int i = 0; i < times.size(); i += 24)
+      std::cout << "  t = " << times[i] << ": force "
+                << statistics.column("force")[i] << " exact " << exact_force[i]
+                << ", height " << statistics.column("height")[i] << " exact "
+                << exact_height[i] << std::endl;
 
     deallog << "rows: " << times.size() << ", exact peak force "
             << std::setprecision(4) << peak << std::endl;

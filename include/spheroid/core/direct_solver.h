@@ -26,11 +26,14 @@ namespace Spheroid
     /// parameter that chose it, for the error message.
     DirectSolver(const std::string &solver_name, const std::string &entry);
 
-    /// Solves matrix x = rhs (owned vectors).
+    /// Solves matrix x = rhs (owned vectors).  With @p refactorise = false
+    /// the factors of the last call are used again (same matrix, same
+    /// vectors, new right-hand side).
     void
     solve(const dealii::TrilinosWrappers::SparseMatrix &matrix,
           dealii::TrilinosWrappers::MPI::Vector        &x,
-          const dealii::TrilinosWrappers::MPI::Vector  &rhs);
+          const dealii::TrilinosWrappers::MPI::Vector  &rhs,
+          const bool                                    refactorise = true);
 
     /// Forgets the factorisation (after a change of the sparsity pattern).
     void
@@ -45,6 +48,7 @@ namespace Spheroid
     const void *bound_matrix = nullptr;
     const void *bound_x      = nullptr;
     const void *bound_rhs    = nullptr;
+    bool        factorised   = false;
   };
 } // namespace Spheroid
 

@@ -64,6 +64,20 @@ namespace Spheroid
       create_sample_mesh(
         dealii::parallel::distributed::Triangulation<dim> &tria) const;
 
+      /// The fluid's fixed Eulerian box around the sample (the octant/quadrant
+      /// x_d >= 0 with symmetry), reaching Box width Radius sideways from the
+      /// axis and Box margin Radius beyond the plates' starting positions;
+      /// coarse cells of Radius/4, then Global refinement.  Boundary ids:
+      /// symmetry planes as on the sample mesh, open faces 0.
+      void
+      create_box_mesh(
+        dealii::parallel::distributed::Triangulation<dim> &tria) const;
+
+      /// Signed distance (or a function with the same zero set that is a
+      /// distance near it) to the sample surface at rest, negative inside.
+      double
+      signed_distance(const dealii::Point<dim> &x) const;
+
       /// The plates for a given approach @p d of the upper plate; with octant
       /// symmetry only the upper plate (the lower one is the mirror image).
       Contact::PlatePair
@@ -100,6 +114,8 @@ namespace Spheroid
       unsigned int global_refinement         = 2;
       unsigned int contact_refinement_levels = 0;
       double       contact_refinement_radius = 0.5;
+      double       box_width                 = 2;
+      double       box_margin                = 0.25;
 
     private:
       void

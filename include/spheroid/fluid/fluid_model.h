@@ -1,0 +1,208 @@
+#ifndef spheroid_fluid_fluid_model_h
+#define spheroid_fluid_fluid_model_h
+
+#include <deal.II/base/parameter_handler.h>
+#include <deal.II/base/quadrature_lib.h>
+#include <deal.II/dofs/dof_handler.h>
+#include <deal.II/fe/fe_q.h>
+#include <deal.II/fe/fe_system.h>
+#include <deal.II/fe/mapping_q1.h>
+#include <deal.II/lac/affine_constraints.h>
+#include <deal.II/lac/full_matrix.h>
+#include <deal.II/lac/trilinos_sparse_matrix.h>
+#include <deal.II/lac/trilinos_vector.h>
+#include <deal.II/lac/vector.h>
+#include <deal.II/non_matching/quadrature_generator.h>
+
+#include <spheroid/core/direct_solver.h>
+#include <spheroid/core/physics_model.h>
+#include <spheroid/core/simulation_context.h>
+#include <spheroid/fluid/fluid_law.h>
+
+#include <string>
+#include <vector>
+
+namespace Spheroid
+{
+  namespace Fluid
+  {
+    /// Settings of the fluid's discretisation and solvers (subsection
+    /// "Fluid solver").
+    struct FluidSolverParameters
+    {
+      static void
+      declare_parameters(dealii::ParameterHandler &prm);
+      void
+      parse_parameters(dealii::ParameterHandler &prm);
+
+      double       ambient_viscosity      = 1e-2;
+      double       interface_thickness    = 1;
+      unsigned int max_contact_iterations = 12;
+      std::string  direct_solver          = "Amesos_Mumps";
+    };
+
+    /// Measures of the flow state last assembled.
+    struct FlowMeasures
+    {
+      double       force           = 0; ///< upper plate, computed part [N]
+      unsigned int active_points   = 0; ///< sample points pushed by a plate
+      unsigned int switched_points = 0; ///< changed since the last iterate
+    };
+
+    /**
+     * The Eulerian viscoelastic fluid with a free surface (FluidLaw) on a
+     * fixed box around the sample.
+     *
+     * Unknowns: velocity and pressure (Taylor-Hood Q2-Q1) of creeping flow;
+     * on one Q1 space the level set phi (sample where phi < 0) and the
+     * components of the elastic tensors A1 and B.  A step from t_n to
+     * t_n+1:
+     *   1. Stokes for the velocity of t_n+1 with the stress linearised about
+     *      the tensors of t_n (FluidLaw::stress_predictor), the ambient
+     *      Newtonian medium outside, and the plates as a penalty forcing in
+     *      the plate regions: no-slip for the ambient medium, unilateral
+     *      (push, never pull) for the sample, frictionless or sticking; the
+     *      unilateral switch is iterated to a fixed active set;
+     *   2. transport of phi, A1, B with that velocity (implicit Euler, SUPG);
+     *   3. the tensors' local update with the new velocity gradient
+     *      (FluidLaw::updated_tensors at quadrature points, lumped L2
+     *      projection back to the Q1 nodes);
+     *   4. a constant shift of phi that restores the sample volume.
+     * See doc/fluid-model.md.
+     */
+    template <int dim>
+    class FluidModel : public PhysicsModel<dim>
+    {
+    public:
+      FluidModel(const SimulationContext<dim> &context,
+                 dealii::ParameterHandler     &prm);
+
+      static void
+      declare_parameters(dealii::ParameterHandler &prm);
+
+      void
+      setup() override;
+      StepStatus
+      solve_time_step(const double t_old, const double t_new) override;
+      void
+      accept_time_step() override;
+      void
+      reject_time_step() override;
+      void
+      add_statistics(IO::StatisticsTable &statistics) override;
+      void
+      write_fields(const double t) override;
+
+    private:
+      using Vector = dealii::TrilinosWrappers::MPI::Vector;
+      static constexpr unsigned int n_tensor_components =
+        dealii::SymmetricTensor<2, dim>::n_independent_components;
+
+      /// phi and the tensor components on the Q1 space.
+      struct ScalarFields
+      {
+        Vector                                  level_set;
+        std::array<Vector, n_tensor_components> maxwell; ///< A1
+        std::array<Vector, n_tensor_components> total;   ///< B
+      };
+
+      // Set-up and the step (fluid_model.cc)
+      void
+      setup_flow();
+      void
+      setup_scalars();
+      void
+      initialise_fields();
+      // Stokes (fluid_flow.cc)
+      void
+      assemble_flow(const Vector &previous_iterate);
+      double
+      smoothing_width() const;
+      /// Whether the zero level set of the transported phi cuts the cell.
+      bool
+      is_cut(const typename dealii::DoFHandler<dim>::active_cell_iterator
+               &scalar_cell) const;
+      void
+      add_surface_contact(
+        const typename dealii::DoFHandler<dim>::active_cell_iterator &cell,
+        dealii::NonMatching::DiscreteQuadratureGenerator<dim>
+                                   &surface_generator,
+        dealii::FullMatrix<double> &cell_matrix,
+        dealii::Vector<double>     &cell_rhs,
+        const Vector               &previous_iterate);
+      // Transport and the local updates (fluid_transport.cc)
+      void
+      assemble_transport(const Vector &velocity_field);
+      void
+      add_inflow_terms(
+        const typename dealii::DoFHandler<dim>::active_cell_iterator &cell,
+        const Vector               &velocity_field,
+        dealii::FullMatrix<double> *cell_matrix,
+        dealii::Vector<double>     *cell_rhs,
+        const Vector               &old_field) const;
+      /// Transports @p from over the step with @p velocity_field into @p to.
+      void
+      transport(const ScalarFields &from,
+                ScalarFields       &to,
+                const Vector       &velocity_field);
+      void
+      update_tensors(const Vector &velocity_field, ScalarFields &fields);
+      /// Volume of phi < 0 and area of phi = 0 in the computed part.
+      std::pair<double, double>
+      sample_volume_and_area(const Vector &level_set) const;
+      void
+      restore_volume(Vector &level_set);
+      std::pair<double, double>
+      interface_extent(const Vector &level_set) const;
+      /// Smallest and largest eigenvalue of A1 and B at nodes inside.
+      std::pair<double, double>
+      tensor_eigenvalue_range(const ScalarFields &f) const;
+      std::vector<double>
+      cell_von_mises_stress() const;
+
+      SimulationContext<dim> context;
+      FluidSolverParameters  parameters;
+      FluidLaw<dim>          law;
+
+      dealii::MappingQ1<dim>  mapping;
+      dealii::FESystem<dim>   flow_fe;
+      dealii::DoFHandler<dim> flow_dof_handler;
+      dealii::FE_Q<dim>       scalar_fe;
+      dealii::DoFHandler<dim> scalar_dof_handler;
+      dealii::QGauss<dim>     quadrature;
+
+      dealii::IndexSet                  flow_owned, flow_relevant;
+      dealii::IndexSet                  scalar_owned, scalar_relevant;
+      dealii::AffineConstraints<double> flow_constraints;
+      dealii::AffineConstraints<double> scalar_constraints;
+
+      dealii::TrilinosWrappers::SparseMatrix flow_matrix;
+      Vector                                 flow_rhs;
+      Vector                                 flow_owned_solution;
+      Vector       flow_solution; ///< velocity and pressure at t_n+1, ghosted
+      Vector       old_flow_solution; ///< at t_n, ghosted
+      DirectSolver flow_solver;
+
+      dealii::TrilinosWrappers::SparseMatrix transport_matrix;
+      Vector                                 transport_rhs;
+      Vector                                 transport_owned_solution;
+      DirectSolver                           transport_solver;
+
+      ScalarFields fields;      ///< accepted state at t_n, ghosted
+      ScalarFields new_fields;  ///< at t_n+1 while a step is solved
+      ScalarFields transported; ///< step 1's result, ghosted
+
+      Contact::PlatePair plates;             ///< at the step's end
+      double             plate_velocity = 0; ///< of the upper plate [m/s]
+      double             penalty;            ///< ambient forcing [Pa s / m^2]
+      double             surface_penalty;    ///< sample contact [Pa / m]
+      double             step_length = 0;
+      double             minimal_cell_size;
+      double             initial_volume = 0;
+      FlowMeasures       measures;
+      unsigned int       contact_iterations = 0;
+    };
+  } // namespace Fluid
+} // namespace Spheroid
+
+#endif

@@ -1,0 +1,387 @@
+// The fluid's Stokes problem of one step, with the plates as a penalty
+// forcing, and the von Mises stress of the result.
+//
+// Momentum with test function w (D(w) its symmetric gradient):
+//   int 2 eta D(v) : D(w) + H (L Q + Q L^T) : D(w) - p div w
+//     + kappa chi [ H_a (v - v_p) . w
+//                   + H_c (active ((v - v_p).n) (w.n) + sticking t-parts) ]
+//   = - int H tau_start : D(w),
+// continuity -int q div v = 0, with H the smoothed sample indicator, H_a
+// the ambient indicator (1 where phi > 3 eps, 0 where phi < eps), H_c a
+// sample indicator smoothed over only half a cell,
+// eta = H eta_s + (1 - H) eta_ambient, L = grad v, (tau_start, Q) the stress
+// predictor of FluidLaw, chi the indicator of a plate's region (0 at its
+// face, 1 one cell beyond), n the plate normal pointing into the plate, and a
+// sample point "active" while it moves into the plate faster than the plate
+// (the plates push, never pull).  See doc/fluid-model.md.
+
+#include <deal.II/fe/fe_values.h>
+#include <deal.II/hp/q_collection.h>
+#include <deal.II/non_matching/fe_immersed_values.h>
+#include <deal.II/non_matching/quadrature_generator.h>
+
+#include <spheroid/fluid/fluid_model.h>
+#include <spheroid/fluid/indicators.h>
+
+#include <cmath>
+
+namespace Spheroid
+{
+  namespace Fluid
+  {
+    using namespace dealii;
+
+    template <int dim>
+    double
+    FluidModel<dim>::smoothing_width() const
+    {
+      return parameters.interface_thickness * minimal_cell_size;
+    }
+
+
+
+    template <int dim>
+    void
+    FluidModel<dim>::assemble_flow(const Vector &previous_iterate)
+    {
+      TimerOutput::Scope               scope(context.timer, "flow assembly");
+      const FEValuesExtractors::Vector velocity(0);
+      const FEValuesExtractors::Scalar pressure(dim);
+      FEValues<dim>                    flow_values(mapping,
+                                flow_fe,
+                                quadrature,
+                                update_values | update_gradients |
+                                  update_quadrature_points | update_JxW_values);
+      FEValues<dim>                    scalar_values(mapping,
+                                  scalar_fe,
+                                  quadrature,
+                                  update_values);
+      const unsigned int               n_q    = quadrature.size();
+      const unsigned int               n_dofs = flow_fe.n_dofs_per_cell();
+
+      FullMatrix<double>                   cell_matrix(n_dofs, n_dofs);
+      dealii::Vector<double>               cell_rhs(n_dofs);
+      std::vector<types::global_dof_index> dof_indices(n_dofs);
+      std::vector<double>                  level_set(n_q);
+      std::array<std::vector<double>, n_tensor_components> A_values, B_values;
+      for (unsigned int c = 0; c < n_tensor_components; ++c)
+        {
+          A_values[c].resize(n_q);
+          B_values[c].resize(n_q);
+        }
+      std::vector<Tensor<1, dim>>          v_now(n_q), v_before(n_q);
+      std::vector<Tensor<1, dim>>          phi(n_dofs);
+      std::vector<Tensor<2, dim>>          grad_phi(n_dofs);
+      std::vector<SymmetricTensor<2, dim>> sym_grad_phi(n_dofs);
+      std::vector<double>                  div_phi(n_dofs), psi(n_dofs);
+
+      const double       eps    = smoothing_width();
+      const FluidModuli &moduli = law.moduli();
+      const bool         sticking =
+        (context.contact.friction == Contact::Friction::sticking);
+
+      flow_matrix = 0;
+      flow_rhs    = 0;
+      measures    = FlowMeasures();
+      // Quadrature on the zero level set of the transported phi in the
+      // cells it cuts.
+      // (The generator keeps references: the collection must outlive it.)
+      const hp::QCollection<1>                      surface_rule(QGauss<1>(3));
+      NonMatching::DiscreteQuadratureGenerator<dim> surface_generator(
+        surface_rule, scalar_dof_handler, transported.level_set);
+
+      for (const auto &cell : flow_dof_handler.active_cell_iterators())
+        if (cell->is_locally_owned())
+          {
+            flow_values.reinit(cell);
+            const typename DoFHandler<dim>::active_cell_iterator scalar_cell(
+              &context.triangulation,
+              cell->level(),
+              cell->index(),
+              &scalar_dof_handler);
+            scalar_values.reinit(scalar_cell);
+            scalar_values.get_function_values(transported.level_set, level_set);
+            for (unsigned int c = 0; c < n_tensor_components; ++c)
+              {
+                scalar_values.get_function_values(transported.maxwell[c],
+                                                  A_values[c]);
+                scalar_values.get_function_values(transported.total[c],
+                                                  B_values[c]);
+              }
+            flow_values[velocity].get_function_values(flow_solution, v_now);
+            flow_values[velocity].get_function_values(previous_iterate,
+                                                      v_before);
+
+            cell_matrix = 0;
+            cell_rhs    = 0;
+            for (unsigned int q = 0; q < n_q; ++q)
+              {
+                const double JxW = flow_values.JxW(q);
+                const double H   = smoothed_heaviside(-level_set[q], eps);
+                const double ambient =
+                  1 - smoothed_heaviside(2 * eps - level_set[q], eps);
+                const double eta = H * moduli.solvent_viscosity +
+                                   (1 - H) * parameters.ambient_viscosity;
+                const ElasticTensors<dim>  tensors{tensor_at<dim>(A_values, q),
+                                                  tensor_at<dim>(B_values, q)};
+                const StressPredictor<dim> predictor =
+                  law.stress_predictor(tensors);
+                const Tensor<2, dim> Q = predictor.elastic_viscosity;
+
+                for (unsigned int k = 0; k < n_dofs; ++k)
+                  {
+                    phi[k]          = flow_values[velocity].value(k, q);
+                    grad_phi[k]     = flow_values[velocity].gradient(k, q);
+                    sym_grad_phi[k] = symmetrize(grad_phi[k]);
+                    div_phi[k]      = trace(grad_phi[k]);
+                    psi[k]          = flow_values[pressure].value(k, q);
+                  }
+
+                // The ambient medium cannot flow through a plate (with
+                // sticking it also moves with it tangentially): a penalty
+                // forcing in the plate region, a matrix P and the velocity
+                // it pulls towards, acting only clear of the sample's
+                // smoothed surface so that it neither holds the sample back
+                // tangentially nor pulls it when the plate retracts.  The
+                // sample itself meets the plates on its surface (below).
+                Tensor<2, dim>    P;
+                Tensor<1, dim>    P_vp;
+                const Point<dim> &x = flow_values.quadrature_point(q);
+                for (const Contact::RigidPlate &plate : plates.plates)
+                  {
+                    const double chi = smoothed_heaviside(
+                      plate.side * (x[dim - 1] - plate.position), eps);
+                    if (chi * ambient == 0)
+                      continue;
+                    Tensor<1, dim> n, v_plate;
+                    n[dim - 1]       = plate.side;
+                    v_plate[dim - 1] = plate.side * plate_velocity;
+                    const Tensor<2, dim> P_plate =
+                      penalty * chi * ambient *
+                      (sticking ? Tensor<2, dim>(unit_symmetric_tensor<dim>()) :
+                                  outer_product(n, n));
+                    P += P_plate;
+                    P_vp += P_plate * v_plate;
+                    if (plate.side == plates.upper.side)
+                      measures.force +=
+                        (P_plate * (v_now[q] - v_plate)) * n * JxW;
+                  }
+
+                for (unsigned int i = 0; i < n_dofs; ++i)
+                  {
+                    cell_rhs(i) +=
+                      (-H * (predictor.stress_at_start * sym_grad_phi[i]) +
+                       P_vp * phi[i]) *
+                      JxW;
+                    for (unsigned int j = 0; j < n_dofs; ++j)
+                      cell_matrix(i, j) +=
+                        (2 * eta * (sym_grad_phi[j] * sym_grad_phi[i]) +
+                         2 * H *
+                           (symmetrize(Tensor<2, dim>(grad_phi[j] * Q)) *
+                            sym_grad_phi[i]) +
+                         (P * phi[j]) * phi[i] - psi[j] * div_phi[i] -
+                         psi[i] * div_phi[j]) *
+                        JxW;
+                  }
+              }
+            if (!plates.plates.empty() && is_cut(scalar_cell))
+              add_surface_contact(cell,
+                                  surface_generator,
+                                  cell_matrix,
+                                  cell_rhs,
+                                  previous_iterate);
+            cell->get_dof_indices(dof_indices);
+            flow_constraints.distribute_local_to_global(
+              cell_matrix, cell_rhs, dof_indices, flow_matrix, flow_rhs);
+          }
+      flow_matrix.compress(VectorOperation::add);
+      flow_rhs.compress(VectorOperation::add);
+
+      const MPI_Comm comm = context.mpi_communicator;
+      measures.force      = Utilities::MPI::sum(measures.force, comm);
+      measures.active_points =
+        Utilities::MPI::sum(measures.active_points, comm);
+      measures.switched_points =
+        Utilities::MPI::sum(measures.switched_points, comm);
+    }
+
+
+
+    template <int dim>
+    bool
+    FluidModel<dim>::is_cut(
+      const typename DoFHandler<dim>::active_cell_iterator &scalar_cell) const
+    {
+      bool negative = false, positive = false;
+      for (const unsigned int v : scalar_cell->vertex_indices())
+        {
+          const double phi =
+            transported.level_set(scalar_cell->vertex_dof_index(v, 0));
+          negative |= (phi < 0);
+          positive |= (phi > 0);
+        }
+      return negative && positive;
+    }
+
+
+
+    template <int dim>
+    void
+    FluidModel<dim>::add_surface_contact(
+      const typename DoFHandler<dim>::active_cell_iterator &cell,
+      NonMatching::DiscreteQuadratureGenerator<dim>        &surface_generator,
+      FullMatrix<double>                                   &cell_matrix,
+      dealii::Vector<double>                               &cell_rhs,
+      const Vector                                         &previous_iterate)
+    {
+      // The rigid-plate law of the solid on the sample's surface: a surface
+      // point that will be through a plate at the end of the step,
+      // g = d + dt v.n > 0 (d the depth of its position at t_n beyond the
+      // plate's face at t_n+1, n the plate normal), is pushed back with
+      // kappa_s g; the plates never pull.  On a surface, unlike a
+      // volume, this constrains no layer of the sample and does not lock.
+      surface_generator.generate(cell);
+      const NonMatching::ImmersedSurfaceQuadrature<dim> &surface_quadrature =
+        surface_generator.get_surface_quadrature();
+      if (surface_quadrature.size() == 0)
+        return;
+      const FEValuesExtractors::Vector          velocity(0);
+      NonMatching::FEImmersedSurfaceValues<dim> surface_values(
+        mapping,
+        flow_fe,
+        surface_quadrature,
+        update_values | update_quadrature_points | update_JxW_values);
+      // The DoFHandler form of reinit, for the function values below.
+      surface_values.reinit(typename DoFHandler<dim>::cell_iterator(cell));
+      std::vector<Tensor<1, dim>> v_now(surface_quadrature.size()),
+        v_before(surface_quadrature.size());
+      surface_values[velocity].get_function_values(flow_solution, v_now);
+      surface_values[velocity].get_function_values(previous_iterate, v_before);
+      const bool sticking =
+        (context.contact.friction == Contact::Friction::sticking);
+      const unsigned int n_dofs = flow_fe.n_dofs_per_cell();
+
+      for (const unsigned int q : surface_values.quadrature_point_indices())
+        {
+          const Point<dim> &x   = surface_values.quadrature_point(q);
+          const double      JxW = surface_values.JxW(q);
+          for (const Contact::RigidPlate &plate : plates.plates)
+            {
+              Tensor<1, dim> n, v_plate;
+              n[dim - 1]       = plate.side;
+              v_plate[dim - 1] = plate.side * plate_velocity;
+              // x is where the surface is at t_n, the plate is where it
+              // will be at t_n+1, and the surface gets there with v.
+              const double depth   = plate.side * (x[dim - 1] - plate.position);
+              const double gap_now = depth + step_length * (v_now[q] * n);
+              const double gap_before = depth + step_length * (v_before[q] * n);
+              const bool   active     = gap_now > 0;
+              if (active != (gap_before > 0))
+                ++measures.switched_points;
+              if (!active)
+                continue;
+              ++measures.active_points;
+              if (plate.side == plates.upper.side)
+                measures.force += surface_penalty * gap_now * JxW;
+              // Traction on the sample: -kappa_s (depth + dt (v - v_p).n) n.
+              Tensor<2, dim> K = outer_product(n, n);
+              if (sticking)
+                K = Tensor<2, dim>(unit_symmetric_tensor<dim>());
+              K *= surface_penalty * step_length;
+              // Sticking holds the tangential velocity at zero, the
+              // plate's.
+              const Tensor<1, dim> pull = -surface_penalty * depth * n;
+              for (unsigned int i = 0; i < n_dofs; ++i)
+                {
+                  const Tensor<1, dim> phi_i =
+                    surface_values[velocity].value(i, q);
+                  cell_rhs(i) += pull * phi_i * JxW;
+                  for (unsigned int j = 0; j < n_dofs; ++j)
+                    cell_matrix(i, j) +=
+                      (K * surface_values[velocity].value(j, q)) * phi_i * JxW;
+                }
+            }
+        }
+    }
+
+
+
+    template <int dim>
+    std::vector<double>
+    FluidModel<dim>::cell_von_mises_stress() const
+    {
+      const FEValuesExtractors::Vector     velocity(0);
+      const FEValuesExtractors::Scalar     pressure(dim);
+      FEValues<dim>                        flow_values(mapping,
+                                flow_fe,
+                                quadrature,
+                                update_values | update_gradients |
+                                  update_JxW_values);
+      FEValues<dim>                        scalar_values(mapping,
+                                  scalar_fe,
+                                  quadrature,
+                                  update_values);
+      const unsigned int                   n_q = quadrature.size();
+      std::vector<double>                  level_set(n_q), pressures(n_q);
+      std::vector<SymmetricTensor<2, dim>> rates(n_q);
+      std::array<std::vector<double>, n_tensor_components> A_values, B_values;
+      for (unsigned int c = 0; c < n_tensor_components; ++c)
+        {
+          A_values[c].resize(n_q);
+          B_values[c].resize(n_q);
+        }
+      const double        eps = smoothing_width();
+      std::vector<double> von_mises(context.triangulation.n_active_cells(), 0);
+
+      for (const auto &cell : flow_dof_handler.active_cell_iterators())
+        if (cell->is_locally_owned())
+          {
+            flow_values.reinit(cell);
+            const typename DoFHandler<dim>::active_cell_iterator scalar_cell(
+              &context.triangulation,
+              cell->level(),
+              cell->index(),
+              &scalar_dof_handler);
+            scalar_values.reinit(scalar_cell);
+            scalar_values.get_function_values(fields.level_set, level_set);
+            for (unsigned int c = 0; c < n_tensor_components; ++c)
+              {
+                scalar_values.get_function_values(fields.maxwell[c],
+                                                  A_values[c]);
+                scalar_values.get_function_values(fields.total[c], B_values[c]);
+              }
+            flow_values[velocity].get_function_symmetric_gradients(
+              flow_solution, rates);
+            flow_values[pressure].get_function_values(flow_solution, pressures);
+            double integral = 0, measure = 0;
+            for (unsigned int q = 0; q < n_q; ++q)
+              {
+                const double H = smoothed_heaviside(-level_set[q], eps);
+                const SymmetricTensor<2, dim> tau =
+                  H * law.extra_stress(rates[q],
+                                       {tensor_at<dim>(A_values, q),
+                                        tensor_at<dim>(B_values, q)}) +
+                  (1 - H) * 2 * parameters.ambient_viscosity * rates[q];
+                // Cauchy stress embedded in 3D: in planar flow the
+                // out-of-plane stress is -p.
+                SymmetricTensor<2, 3> sigma;
+                for (unsigned int a = 0; a < dim; ++a)
+                  for (unsigned int b = a; b < dim; ++b)
+                    sigma[a][b] = tau[a][b];
+                for (unsigned int a = 0; a < 3; ++a)
+                  sigma[a][a] -= pressures[q];
+                const SymmetricTensor<2, 3> s = deviator(sigma);
+                integral += std::sqrt(1.5 * (s * s)) * flow_values.JxW(q);
+                measure += flow_values.JxW(q);
+              }
+            von_mises[cell->active_cell_index()] = integral / measure;
+          }
+      return von_mises;
+    }
+
+
+
+    template class FluidModel<2>;
+    template class FluidModel<3>;
+  } // namespace Fluid
+} // namespace Spheroid

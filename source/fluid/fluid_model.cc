@@ -1,0 +1,435 @@
+// Set-up, the time step and the output of the fluid model; the Stokes
+// assembly is in fluid_flow.cc, transport and local updates in
+// fluid_transport.cc.
+
+#include <deal.II/base/function.h>
+#include <deal.II/base/utilities.h>
+#include <deal.II/dofs/dof_tools.h>
+#include <deal.II/lac/sparsity_tools.h>
+#include <deal.II/lac/trilinos_sparsity_pattern.h>
+#include <deal.II/numerics/data_out.h>
+#include <deal.II/numerics/vector_tools.h>
+
+#include <spheroid/fluid/fluid_model.h>
+
+#include <cmath>
+#include <limits>
+
+namespace Spheroid
+{
+  namespace Fluid
+  {
+    using namespace dealii;
+
+    void
+    FluidSolverParameters::declare_parameters(ParameterHandler &prm)
+    {
+      prm.enter_subsection("Fluid solver");
+      prm.declare_entry("Ambient viscosity",
+                        "1e-2",
+                        Patterns::Double(0),
+                        "Viscosity of the Newtonian medium around the sample "
+                        "[Pa s]: a numerical choice (the real PBS has 1e-3); "
+                        "results must not depend on it (doc/fluid-model.md).");
+      prm.declare_entry("Interface thickness",
+                        "1",
+                        Patterns::Double(0.5, 10),
+                        "Half-width of the smoothed sample and plate "
+                        "indicators, in cells.");
+      prm.declare_entry("Maximum contact iterations",
+                        "12",
+                        Patterns::Integer(1, 100),
+                        "Stokes solves per step to settle which sample points "
+                        "the plates push; more counts as a failed step.");
+      prm.declare_entry("Direct solver",
+                        "Amesos_Mumps",
+                        Patterns::Selection("Amesos_Mumps|Amesos_Klu"),
+                        "Parallel sparse direct solver (Trilinos Amesos) for "
+                        "the Stokes and transport systems.");
+      prm.leave_subsection();
+    }
+
+
+
+    void
+    FluidSolverParameters::parse_parameters(ParameterHandler &prm)
+    {
+      prm.enter_subsection("Fluid solver");
+      ambient_viscosity      = prm.get_double("Ambient viscosity");
+      interface_thickness    = prm.get_double("Interface thickness");
+      max_contact_iterations = prm.get_integer("Maximum contact iterations");
+      direct_solver          = prm.get("Direct solver");
+      prm.leave_subsection();
+    }
+
+
+
+    template <int dim>
+    void
+    FluidModel<dim>::declare_parameters(ParameterHandler &prm)
+    {
+      FluidSolverParameters::declare_parameters(prm);
+    }
+
+
+
+    namespace
+    {
+      FluidSolverParameters
+      parsed_parameters(ParameterHandler &prm)
+      {
+        FluidSolverParameters parameters;
+        parameters.parse_parameters(prm);
+        return parameters;
+      }
+    } // namespace
+
+
+
+    template <int dim>
+    FluidModel<dim>::FluidModel(const SimulationContext<dim> &context,
+                                ParameterHandler             &prm)
+      : context(context)
+      , parameters(parsed_parameters(prm))
+      , law(context.material)
+      , flow_fe(FE_Q<dim>(2), dim, FE_Q<dim>(1), 1)
+      , flow_dof_handler(context.triangulation)
+      , scalar_fe(1)
+      , scalar_dof_handler(context.triangulation)
+      , quadrature(3)
+      , flow_solver(parameters.direct_solver, "Fluid solver/Direct solver")
+      , transport_solver(parameters.direct_solver, "Fluid solver/Direct solver")
+    {
+      AssertThrow(context.material.beta < 1,
+                  ExcMessage("Material/Beta must be below 1 for the fluid "
+                             "model."));
+    }
+
+
+
+    template <int dim>
+    void
+    FluidModel<dim>::setup()
+    {
+      setup_flow();
+      setup_scalars();
+
+      double h = std::numeric_limits<double>::max();
+      for (const auto &cell : context.triangulation.active_cell_iterators())
+        if (cell->is_locally_owned())
+          h = std::min(h, cell->diameter() / std::sqrt(1. * dim));
+      minimal_cell_size = Utilities::MPI::min(h, context.mpi_communicator);
+
+      law.set_time_step(context.run.time_step);
+      initialise_fields();
+      initial_volume = sample_volume_and_area(fields.level_set).first;
+      plates         = context.geometry.plates(0, true);
+
+      const types::global_dof_index n_flow   = flow_dof_handler.n_dofs();
+      const types::global_dof_index n_scalar = scalar_dof_handler.n_dofs();
+      context.pcout << "fluid model: "
+                    << context.triangulation.n_global_active_cells()
+                    << " cells, " << n_flow << " flow DoFs (Q2-Q1), "
+                    << n_scalar << " DoFs per scalar field (Q1: level set and "
+                    << 2 * n_tensor_components << " tensor components)"
+                    << std::endl;
+    }
+
+
+
+    template <int dim>
+    void
+    FluidModel<dim>::setup_flow()
+    {
+      const MPI_Comm comm = context.mpi_communicator;
+      flow_dof_handler.distribute_dofs(flow_fe);
+      flow_owned = flow_dof_handler.locally_owned_dofs();
+      DoFTools::extract_locally_relevant_dofs(flow_dof_handler, flow_relevant);
+
+      // Symmetry planes: no flow through them; the other faces are open
+      // (traction free).
+      flow_constraints.clear();
+      flow_constraints.reinit(flow_relevant);
+      DoFTools::make_hanging_node_constraints(flow_dof_handler,
+                                              flow_constraints);
+      if (context.geometry.is_reduced())
+        for (unsigned int d = 0; d < dim; ++d)
+          {
+            ComponentMask mask(dim + 1, false);
+            mask.set(d, true);
+            VectorTools::interpolate_boundary_values(
+              mapping,
+              flow_dof_handler,
+              Geometry::BoundaryId::symmetry_plane(d),
+              Functions::ZeroFunction<dim>(dim + 1),
+              flow_constraints,
+              mask);
+          }
+      flow_constraints.close();
+
+      TrilinosWrappers::SparsityPattern sparsity(flow_owned,
+                                                 flow_owned,
+                                                 flow_relevant,
+                                                 comm);
+      DoFTools::make_sparsity_pattern(flow_dof_handler,
+                                      sparsity,
+                                      flow_constraints,
+                                      false,
+                                      Utilities::MPI::this_mpi_process(comm));
+      sparsity.compress();
+      flow_matrix.reinit(sparsity);
+      flow_rhs.reinit(flow_owned, comm);
+      flow_owned_solution.reinit(flow_owned, comm);
+      flow_solution.reinit(flow_owned, flow_relevant, comm);
+      old_flow_solution.reinit(flow_owned, flow_relevant, comm);
+      flow_solver.reset();
+    }
+
+
+
+    template <int dim>
+    void
+    FluidModel<dim>::setup_scalars()
+    {
+      const MPI_Comm comm = context.mpi_communicator;
+      scalar_dof_handler.distribute_dofs(scalar_fe);
+      scalar_owned = scalar_dof_handler.locally_owned_dofs();
+      DoFTools::extract_locally_relevant_dofs(scalar_dof_handler,
+                                              scalar_relevant);
+      scalar_constraints.clear();
+      scalar_constraints.reinit(scalar_relevant);
+      DoFTools::make_hanging_node_constraints(scalar_dof_handler,
+                                              scalar_constraints);
+      scalar_constraints.close();
+
+      TrilinosWrappers::SparsityPattern sparsity(scalar_owned,
+                                                 scalar_owned,
+                                                 scalar_relevant,
+                                                 comm);
+      DoFTools::make_sparsity_pattern(scalar_dof_handler,
+                                      sparsity,
+                                      scalar_constraints,
+                                      false,
+                                      Utilities::MPI::this_mpi_process(comm));
+      sparsity.compress();
+      transport_matrix.reinit(sparsity);
+      transport_rhs.reinit(scalar_owned, comm);
+      transport_owned_solution.reinit(scalar_owned, comm);
+      transport_solver.reset();
+
+      for (ScalarFields *f : {&fields, &new_fields, &transported})
+        {
+          f->level_set.reinit(scalar_owned, scalar_relevant, comm);
+          for (unsigned int c = 0; c < n_tensor_components; ++c)
+            {
+              f->maxwell[c].reinit(scalar_owned, scalar_relevant, comm);
+              f->total[c].reinit(scalar_owned, scalar_relevant, comm);
+            }
+        }
+    }
+
+
+
+    template <int dim>
+    void
+    FluidModel<dim>::initialise_fields()
+    {
+      // The sample's faces often lie on mesh faces; a shift of 1e-3 cells
+      // keeps phi off zero at the vertices, so that the surface always cuts
+      // cells (where the contact quadrature lives).
+      const Geometry::SampleGeometry<dim> &geometry = context.geometry;
+      const double                         offset   = 1e-3 * minimal_cell_size;
+      const ScalarFunctionFromFunctionObject<dim> distance(
+        [&geometry, offset](const Point<dim> &x) {
+          return geometry.signed_distance(x) + offset;
+        });
+      Vector owned(scalar_owned, context.mpi_communicator);
+      VectorTools::interpolate(mapping, scalar_dof_handler, distance, owned);
+      scalar_constraints.distribute(owned);
+      fields.level_set = owned;
+
+      // A1 = B = I: diagonal components 1, the others 0.
+      for (unsigned int c = 0; c < n_tensor_components; ++c)
+        {
+          const auto index =
+            SymmetricTensor<2, dim>::unrolled_to_component_indices(c);
+          owned             = (index[0] == index[1] ? 1. : 0.);
+          fields.maxwell[c] = owned;
+          fields.total[c]   = owned;
+        }
+      flow_solution     = 0;
+      old_flow_solution = 0;
+    }
+
+
+
+    template <int dim>
+    StepStatus
+    FluidModel<dim>::solve_time_step(const double t_old, const double t_new)
+    {
+      step_length = t_new - t_old;
+      law.set_time_step(step_length);
+      const Loading::LoadingSchedule &schedule = context.schedule;
+      plates         = context.geometry.plates(schedule.plate_approach(t_new),
+                                       schedule.plates_present(t_new));
+      plate_velocity = -0.5 * schedule.approach_rate(t_new);
+      // The ambient medium is held by the plates with a penalty far above
+      // its own viscous resistance at the mesh size (and no more: a stiffer
+      // forcing next to the sample would stiffen the sample too).
+      penalty = context.contact.penalty_factor * parameters.ambient_viscosity /
+                (minimal_cell_size * minimal_cell_size);
+      // The solid's plate stiffness: penalty factor E0 / h.
+      surface_penalty =
+        context.contact.normal_penalty(context.material.youngs_modulus,
+                                       minimal_cell_size);
+
+      StepStatus status;
+
+      // 1. Stokes, with the fields of t_n.
+      transported = fields;
+
+      //    Iterated until the set of pushed sample points is fixed.
+      Vector previous(flow_solution);
+      for (contact_iterations = 1;; ++contact_iterations)
+        {
+          assemble_flow(previous);
+          if (contact_iterations > 1 && measures.switched_points == 0)
+            break;
+          {
+            TimerOutput::Scope scope(context.timer, "flow solve");
+            flow_solver.solve(flow_matrix, flow_owned_solution, flow_rhs);
+          }
+          flow_constraints.distribute(flow_owned_solution);
+          previous      = flow_solution;
+          flow_solution = flow_owned_solution;
+          ++status.n_linear_iterations;
+          if (!std::isfinite(flow_owned_solution.l2_norm()))
+            {
+              status.summary = "non-finite velocity";
+              return status;
+            }
+          if (contact_iterations == parameters.max_contact_iterations)
+            {
+              status.summary = "the plates' active set did not settle in " +
+                               std::to_string(contact_iterations) +
+                               " Stokes solves";
+              return status;
+            }
+        }
+      status.n_nonlinear_iterations = contact_iterations;
+
+      // 2. Transport with the new velocity, 3. the tensors' local update with
+      // its gradient, 4. the volume.
+      transport(fields, transported, flow_solution);
+      new_fields.level_set = transported.level_set;
+      update_tensors(flow_solution, new_fields);
+      restore_volume(new_fields.level_set);
+
+      const auto [lowest, highest] = tensor_eigenvalue_range(new_fields);
+      if (!(lowest > 0) || !std::isfinite(highest))
+        {
+          status.summary = "elastic tensor lost positive definiteness";
+          return status;
+        }
+      status.converged = true;
+      status.summary   = "Stokes solves " + std::to_string(contact_iterations) +
+                       ", pushed points " +
+                       std::to_string(measures.active_points);
+      return status;
+    }
+
+
+
+    template <int dim>
+    void
+    FluidModel<dim>::accept_time_step()
+    {
+      fields            = new_fields;
+      old_flow_solution = flow_solution;
+    }
+
+
+
+    template <int dim>
+    void
+    FluidModel<dim>::reject_time_step()
+    {
+      flow_solution = old_flow_solution;
+    }
+
+
+
+    template <int dim>
+    void
+    FluidModel<dim>::add_statistics(IO::StatisticsTable &statistics)
+    {
+      const Geometry::SampleGeometry<dim> &geometry = context.geometry;
+      const auto [lowest, highest] = interface_extent(fields.level_set);
+      const double volume = sample_volume_and_area(fields.level_set).first;
+      statistics.add_value("height",
+                           geometry.height_from_extent(lowest, highest));
+      statistics.add_value("force", geometry.force_factor() * measures.force);
+      statistics.add_value("volume", geometry.volume_factor() * volume);
+      statistics.add_value("volume_change", volume / initial_volume - 1);
+      const auto [smallest, largest] = tensor_eigenvalue_range(fields);
+      statistics.add_value("smallest_tensor_eigenvalue", smallest);
+      statistics.add_value("largest_tensor_eigenvalue", largest);
+      statistics.add_value("pushed_points", measures.active_points);
+      statistics.add_value("dofs", flow_dof_handler.n_dofs());
+    }
+
+
+
+    template <int dim>
+    void
+    FluidModel<dim>::write_fields(const double t)
+    {
+      if (!context.field_output.enabled)
+        return;
+      DataOut<dim>             data_out;
+      std::vector<std::string> flow_names(dim, "velocity");
+      flow_names.emplace_back("pressure");
+      std::vector<DataComponentInterpretation::DataComponentInterpretation>
+        interpretation(
+          dim, DataComponentInterpretation::component_is_part_of_vector);
+      interpretation.push_back(
+        DataComponentInterpretation::component_is_scalar);
+      data_out.add_data_vector(flow_dof_handler,
+                               flow_solution,
+                               flow_names,
+                               interpretation);
+      data_out.add_data_vector(scalar_dof_handler,
+                               fields.level_set,
+                               "level_set");
+      for (unsigned int c = 0; c < n_tensor_components; ++c)
+        {
+          const auto index =
+            SymmetricTensor<2, dim>::unrolled_to_component_indices(c);
+          const std::string suffix =
+            "_" + std::to_string(index[0]) + std::to_string(index[1]);
+          data_out.add_data_vector(scalar_dof_handler,
+                                   fields.maxwell[c],
+                                   "A1" + suffix);
+          data_out.add_data_vector(scalar_dof_handler,
+                                   fields.total[c],
+                                   "B" + suffix);
+        }
+      const std::vector<double> q = cell_von_mises_stress();
+      dealii::Vector<float>     von_mises(q.begin(), q.end());
+      data_out.add_data_vector(von_mises, "von_mises");
+      dealii::Vector<float> subdomain(context.triangulation.n_active_cells());
+      subdomain = context.triangulation.locally_owned_subdomain();
+      data_out.add_data_vector(subdomain, "subdomain");
+      data_out.build_patches(mapping, context.field_output.n_subdivisions);
+      context.field_output.write(data_out,
+                                 t,
+                                 context.run.output_directory,
+                                 context.mpi_communicator);
+    }
+
+
+
+    template class FluidModel<2>;
+    template class FluidModel<3>;
+  } // namespace Fluid
+} // namespace Spheroid

@@ -1,0 +1,499 @@
+// Transport of the level set and the elastic tensors, the tensors' local
+// update, the volume correction and the interface measures of the fluid.
+//
+// Every scalar field c (phi and each tensor component) obeys
+// dc/dt + u . grad c = 0 between the local updates; implicit Euler with SUPG
+// (test functions N + delta u . grad N,
+// delta = (4/dt^2 + 4 |u|^2/h^2)^-1/2) gives one matrix for all of them,
+// factorised once per step.
+
+#include <deal.II/base/quadrature_lib.h>
+#include <deal.II/fe/fe_values.h>
+#include <deal.II/hp/q_collection.h>
+#include <deal.II/non_matching/fe_immersed_values.h>
+#include <deal.II/non_matching/quadrature_generator.h>
+
+#include <spheroid/fluid/fluid_model.h>
+#include <spheroid/fluid/indicators.h>
+
+#include <cmath>
+#include <limits>
+
+namespace Spheroid
+{
+  namespace Fluid
+  {
+    using namespace dealii;
+
+    namespace
+    {
+      template <int dim>
+      typename DoFHandler<dim>::active_cell_iterator
+      same_cell(const typename DoFHandler<dim>::active_cell_iterator &cell,
+                const DoFHandler<dim>                                &other)
+      {
+        return typename DoFHandler<dim>::active_cell_iterator(
+          &cell->get_triangulation(), cell->level(), cell->index(), &other);
+      }
+    } // namespace
+
+
+
+    template <int dim>
+    void
+    FluidModel<dim>::assemble_transport(const Vector &velocity_field)
+    {
+      TimerOutput::Scope scope(context.timer, "transport assembly");
+      const FEValuesExtractors::Vector velocity(0);
+      FEValues<dim>                    scalar_values(mapping,
+                                  scalar_fe,
+                                  quadrature,
+                                  update_values | update_gradients |
+                                    update_JxW_values);
+      FEValues<dim> flow_values(mapping, flow_fe, quadrature, update_values);
+      const unsigned int                   n_q    = quadrature.size();
+      const unsigned int                   n_dofs = scalar_fe.n_dofs_per_cell();
+      FullMatrix<double>                   cell_matrix(n_dofs, n_dofs);
+      std::vector<types::global_dof_index> dof_indices(n_dofs);
+      std::vector<Tensor<1, dim>>          u(n_q);
+
+      transport_matrix = 0;
+      for (const auto &cell : scalar_dof_handler.active_cell_iterators())
+        if (cell->is_locally_owned())
+          {
+            scalar_values.reinit(cell);
+            flow_values.reinit(same_cell<dim>(cell, flow_dof_handler));
+            flow_values[velocity].get_function_values(velocity_field, u);
+            const double h = cell->diameter() / std::sqrt(1. * dim);
+            cell_matrix    = 0;
+            for (unsigned int q = 0; q < n_q; ++q)
+              {
+                const double delta =
+                  1 / std::sqrt(4 / (step_length * step_length) +
+                                4 * u[q].norm_square() / (h * h));
+                for (unsigned int i = 0; i < n_dofs; ++i)
+                  {
+                    const double test =
+                      scalar_values.shape_value(i, q) +
+                      delta * (u[q] * scalar_values.shape_grad(i, q));
+                    for (unsigned int j = 0; j < n_dofs; ++j)
+                      cell_matrix(i, j) +=
+                        (scalar_values.shape_value(j, q) / step_length +
+                         u[q] * scalar_values.shape_grad(j, q)) *
+                        test * scalar_values.JxW(q);
+                  }
+              }
+            add_inflow_terms(
+              cell, velocity_field, &cell_matrix, nullptr, velocity_field);
+            cell->get_dof_indices(dof_indices);
+            scalar_constraints.distribute_local_to_global(cell_matrix,
+                                                          dof_indices,
+                                                          transport_matrix);
+          }
+      transport_matrix.compress(VectorOperation::add);
+    }
+
+
+
+    template <int dim>
+    void
+    FluidModel<dim>::add_inflow_terms(
+      const typename DoFHandler<dim>::active_cell_iterator &cell,
+      const Vector                                         &velocity_field,
+      FullMatrix<double>                                   *cell_matrix,
+      dealii::Vector<double>                               *cell_rhs,
+      const Vector                                         &old_field) const
+    {
+      // Where the medium flows in through an open face, the field keeps the
+      // value it had there (far field), imposed weakly by the upwind flux
+      // int |u.n| (c - c_old) N ds.
+      if (!cell->at_boundary())
+        return;
+      const FEValuesExtractors::Vector velocity(0);
+      const QGauss<dim - 1>            face_quadrature(2);
+      FEFaceValues<dim>                face_values(mapping,
+                                    scalar_fe,
+                                    face_quadrature,
+                                    update_values | update_normal_vectors |
+                                      update_JxW_values);
+      FEFaceValues<dim>                flow_face_values(mapping,
+                                         flow_fe,
+                                         face_quadrature,
+                                         update_values);
+      std::vector<Tensor<1, dim>>      u(face_quadrature.size());
+      std::vector<double>              c_old(face_quadrature.size());
+      for (const unsigned int f : cell->face_indices())
+        if (cell->face(f)->at_boundary() &&
+            cell->face(f)->boundary_id() == Geometry::BoundaryId::free_surface)
+          {
+            face_values.reinit(cell, f);
+            flow_face_values.reinit(same_cell<dim>(cell, flow_dof_handler), f);
+            flow_face_values[velocity].get_function_values(velocity_field, u);
+            if (cell_rhs != nullptr)
+              face_values.get_function_values(old_field, c_old);
+            for (unsigned int q = 0; q < face_quadrature.size(); ++q)
+              {
+                const double inflow = -(u[q] * face_values.normal_vector(q));
+                if (inflow <= 0)
+                  continue;
+                for (unsigned int i = 0; i < scalar_fe.n_dofs_per_cell(); ++i)
+                  {
+                    const double w = inflow * face_values.shape_value(i, q) *
+                                     face_values.JxW(q);
+                    if (cell_rhs != nullptr)
+                      (*cell_rhs)(i) += w * c_old[q];
+                    if (cell_matrix != nullptr)
+                      for (unsigned int j = 0; j < scalar_fe.n_dofs_per_cell();
+                           ++j)
+                        (*cell_matrix)(i, j) +=
+                          w * face_values.shape_value(j, q);
+                  }
+              }
+          }
+    }
+
+
+
+    template <int dim>
+    void
+    FluidModel<dim>::transport(const ScalarFields &from,
+                               ScalarFields       &to,
+                               const Vector       &velocity_field)
+    {
+      const FEValuesExtractors::Vector velocity(0);
+      assemble_transport(velocity_field);
+
+      FEValues<dim> scalar_values(mapping,
+                                  scalar_fe,
+                                  quadrature,
+                                  update_values | update_gradients |
+                                    update_JxW_values);
+      FEValues<dim> flow_values(mapping, flow_fe, quadrature, update_values);
+      const unsigned int                   n_q    = quadrature.size();
+      const unsigned int                   n_dofs = scalar_fe.n_dofs_per_cell();
+      dealii::Vector<double>               cell_rhs(n_dofs);
+      std::vector<types::global_dof_index> dof_indices(n_dofs);
+      std::vector<Tensor<1, dim>>          u(n_q);
+      std::vector<double>                  c_old(n_q);
+
+      std::vector<std::pair<const Vector *, Vector *>> pairs = {
+        {&from.level_set, &to.level_set}};
+      for (unsigned int c = 0; c < n_tensor_components; ++c)
+        {
+          pairs.emplace_back(&from.maxwell[c], &to.maxwell[c]);
+          pairs.emplace_back(&from.total[c], &to.total[c]);
+        }
+
+      bool factorised = false;
+      for (const auto &[source, target] : pairs)
+        {
+          transport_rhs = 0;
+          for (const auto &cell : scalar_dof_handler.active_cell_iterators())
+            if (cell->is_locally_owned())
+              {
+                scalar_values.reinit(cell);
+                flow_values.reinit(same_cell<dim>(cell, flow_dof_handler));
+                flow_values[velocity].get_function_values(velocity_field, u);
+                scalar_values.get_function_values(*source, c_old);
+                const double h = cell->diameter() / std::sqrt(1. * dim);
+                cell_rhs       = 0;
+                for (unsigned int q = 0; q < n_q; ++q)
+                  {
+                    const double delta =
+                      1 / std::sqrt(4 / (step_length * step_length) +
+                                    4 * u[q].norm_square() / (h * h));
+                    for (unsigned int i = 0; i < n_dofs; ++i)
+                      cell_rhs(i) +=
+                        c_old[q] / step_length *
+                        (scalar_values.shape_value(i, q) +
+                         delta * (u[q] * scalar_values.shape_grad(i, q))) *
+                        scalar_values.JxW(q);
+                  }
+                add_inflow_terms(
+                  cell, velocity_field, nullptr, &cell_rhs, *source);
+                cell->get_dof_indices(dof_indices);
+                scalar_constraints.distribute_local_to_global(cell_rhs,
+                                                              dof_indices,
+                                                              transport_rhs);
+              }
+          transport_rhs.compress(VectorOperation::add);
+          {
+            TimerOutput::Scope scope(context.timer, "transport solve");
+            transport_solver.solve(transport_matrix,
+                                   transport_owned_solution,
+                                   transport_rhs,
+                                   !factorised);
+          }
+          factorised = true;
+          scalar_constraints.distribute(transport_owned_solution);
+          *target = transport_owned_solution;
+        }
+    }
+
+
+
+    template <int dim>
+    void
+    FluidModel<dim>::update_tensors(const Vector &velocity_field,
+                                    ScalarFields &updated)
+    {
+      TimerOutput::Scope               scope(context.timer, "tensor update");
+      const FEValuesExtractors::Vector velocity(0);
+      // Lumped L2 projection from the quadrature points to the nodes: every
+      // node gets a positive-weighted mean of the updated tensors around it,
+      // so positive definiteness is kept.
+      const QGauss<dim>                    nodal_quadrature(2);
+      FEValues<dim>                        scalar_values(mapping,
+                                  scalar_fe,
+                                  nodal_quadrature,
+                                  update_values | update_JxW_values);
+      FEValues<dim>                        flow_values(mapping,
+                                flow_fe,
+                                nodal_quadrature,
+                                update_gradients);
+      const unsigned int                   n_q    = nodal_quadrature.size();
+      const unsigned int                   n_dofs = scalar_fe.n_dofs_per_cell();
+      std::vector<types::global_dof_index> dof_indices(n_dofs);
+      std::vector<Tensor<2, dim>>          L(n_q);
+      std::vector<double>                  phi(n_q);
+      std::array<std::vector<double>, n_tensor_components> A_values, B_values;
+      for (unsigned int c = 0; c < n_tensor_components; ++c)
+        {
+          A_values[c].resize(n_q);
+          B_values[c].resize(n_q);
+        }
+      const double eps = smoothing_width();
+
+      // Sums over the cells around each node, writable on ghost nodes too.
+      const MPI_Comm comm = context.mpi_communicator;
+      Vector         weight;
+      weight.reinit(scalar_owned, scalar_relevant, comm, true);
+      std::array<Vector, n_tensor_components> A_sum, B_sum;
+      for (unsigned int c = 0; c < n_tensor_components; ++c)
+        {
+          A_sum[c].reinit(scalar_owned, scalar_relevant, comm, true);
+          B_sum[c].reinit(scalar_owned, scalar_relevant, comm, true);
+        }
+
+      for (const auto &cell : scalar_dof_handler.active_cell_iterators())
+        if (cell->is_locally_owned())
+          {
+            scalar_values.reinit(cell);
+            flow_values.reinit(same_cell<dim>(cell, flow_dof_handler));
+            flow_values[velocity].get_function_gradients(velocity_field, L);
+            for (unsigned int c = 0; c < n_tensor_components; ++c)
+              {
+                scalar_values.get_function_values(transported.maxwell[c],
+                                                  A_values[c]);
+                scalar_values.get_function_values(transported.total[c],
+                                                  B_values[c]);
+              }
+            cell->get_dof_indices(dof_indices);
+            scalar_values.get_function_values(transported.level_set, phi);
+            for (unsigned int q = 0; q < n_q; ++q)
+              {
+                // Only sample material updates the tensors: the ambient
+                // medium's velocity gradients (large where it is squeezed
+                // out of a narrow gap) must not leak into the nodes on the
+                // sample's surface.
+                const double H = smoothed_heaviside(-phi[q], eps);
+                if (H == 0 || !law.admissible(L[q]))
+                  continue;
+                const ElasticTensors<dim> tensors =
+                  law.updated_tensors({tensor_at<dim>(A_values, q),
+                                       tensor_at<dim>(B_values, q)},
+                                      L[q]);
+                for (unsigned int i = 0; i < n_dofs; ++i)
+                  {
+                    const double w = H * scalar_values.shape_value(i, q) *
+                                     scalar_values.JxW(q);
+                    weight(dof_indices[i]) += w;
+                    for (unsigned int c = 0; c < n_tensor_components; ++c)
+                      {
+                        const auto index = SymmetricTensor<2, dim>::
+                          unrolled_to_component_indices(c);
+                        A_sum[c](dof_indices[i]) += w * tensors.maxwell[index];
+                        B_sum[c](dof_indices[i]) += w * tensors.total[index];
+                      }
+                  }
+              }
+          }
+      weight.compress(VectorOperation::add);
+      // Nodes without sample material around them keep the tensors at rest.
+      for (unsigned int c = 0; c < n_tensor_components; ++c)
+        {
+          A_sum[c].compress(VectorOperation::add);
+          B_sum[c].compress(VectorOperation::add);
+          const auto index =
+            SymmetricTensor<2, dim>::unrolled_to_component_indices(c);
+          const double identity = (index[0] == index[1] ? 1. : 0.);
+          Vector       A(scalar_owned, comm), B(scalar_owned, comm);
+          for (const types::global_dof_index i : scalar_owned)
+            {
+              const bool outside = !(weight(i) > 0);
+              A(i)               = outside ? identity : A_sum[c](i) / weight(i);
+              B(i)               = outside ? identity : B_sum[c](i) / weight(i);
+            }
+          A.compress(VectorOperation::insert);
+          B.compress(VectorOperation::insert);
+          scalar_constraints.distribute(A);
+          scalar_constraints.distribute(B);
+          updated.maxwell[c] = A;
+          updated.total[c]   = B;
+        }
+    }
+
+
+
+    template <int dim>
+    std::pair<double, double>
+    FluidModel<dim>::sample_volume_and_area(const Vector &level_set) const
+    {
+      // Cells inside count whole; in the cells the surface cuts, quadrature
+      // on the region phi < 0 and on phi = 0 (deal.II's NonMatching
+      // generator), so that the volume is a smooth function of phi.
+      const hp::QCollection<1>                      rule(QGauss<1>(3));
+      NonMatching::DiscreteQuadratureGenerator<dim> generator(
+        rule, scalar_dof_handler, level_set);
+      double volume = 0, area = 0;
+      for (const auto &cell : scalar_dof_handler.active_cell_iterators())
+        if (cell->is_locally_owned())
+          {
+            bool negative = false, positive = false;
+            for (const unsigned int v : cell->vertex_indices())
+              {
+                const double phi = level_set(cell->vertex_dof_index(v, 0));
+                negative |= (phi < 0);
+                positive |= (phi >= 0);
+              }
+            if (!negative)
+              continue;
+            if (!positive)
+              {
+                volume += cell->measure();
+                continue;
+              }
+            generator.generate(cell);
+            const Quadrature<dim> &inside = generator.get_inside_quadrature();
+            if (inside.size() > 0)
+              {
+                FEValues<dim> values(mapping,
+                                     scalar_fe,
+                                     inside,
+                                     update_JxW_values);
+                values.reinit(cell);
+                for (const unsigned int q : values.quadrature_point_indices())
+                  volume += values.JxW(q);
+              }
+            const NonMatching::ImmersedSurfaceQuadrature<dim> &surface =
+              generator.get_surface_quadrature();
+            if (surface.size() > 0)
+              {
+                NonMatching::FEImmersedSurfaceValues<dim> values(
+                  mapping, scalar_fe, surface, update_JxW_values);
+                values.reinit(cell);
+                for (const unsigned int q : values.quadrature_point_indices())
+                  area += values.JxW(q);
+              }
+          }
+      const MPI_Comm comm = context.mpi_communicator;
+      return {Utilities::MPI::sum(volume, comm),
+              Utilities::MPI::sum(area, comm)};
+    }
+
+
+
+    template <int dim>
+    void
+    FluidModel<dim>::restore_volume(Vector &level_set)
+    {
+      TimerOutput::Scope scope(context.timer, "volume correction");
+      // Newton on a constant shift s of phi: dV/ds = -(surface area).  (A
+      // shift that spares the surface under the plates was tried and made
+      // the hold force worse; see doc/fluid-model.md.)
+      Vector owned(scalar_owned, context.mpi_communicator);
+      owned = level_set;
+      for (unsigned int iteration = 0; iteration < 4; ++iteration)
+        {
+          const auto [volume, area] = sample_volume_and_area(level_set);
+          const double excess       = volume - initial_volume;
+          if (std::abs(excess) < 1e-10 * initial_volume || !(area > 0))
+            break;
+          owned.add(excess / area);
+          level_set = owned;
+        }
+    }
+
+
+
+    template <int dim>
+    std::pair<double, double>
+    FluidModel<dim>::interface_extent(const Vector &level_set) const
+    {
+      // Lowest and highest point of the sample: the vertical coordinates of
+      // inside vertices and of the zero crossings along cell edges (phi is
+      // linear along an edge of a Q1 cell).
+      double lowest  = std::numeric_limits<double>::max();
+      double highest = std::numeric_limits<double>::lowest();
+      for (const auto &cell : scalar_dof_handler.active_cell_iterators())
+        if (cell->is_locally_owned())
+          for (unsigned int l = 0; l < GeometryInfo<dim>::lines_per_cell; ++l)
+            {
+              const unsigned int a =
+                GeometryInfo<dim>::line_to_cell_vertices(l, 0);
+              const unsigned int b =
+                GeometryInfo<dim>::line_to_cell_vertices(l, 1);
+              const double phi_a = level_set(cell->vertex_dof_index(a, 0));
+              const double phi_b = level_set(cell->vertex_dof_index(b, 0));
+              const double z_a   = cell->vertex(a)[dim - 1];
+              const double z_b   = cell->vertex(b)[dim - 1];
+              for (const auto &[phi_v, z_v] :
+                   {std::make_pair(phi_a, z_a), std::make_pair(phi_b, z_b)})
+                if (phi_v <= 0)
+                  {
+                    lowest  = std::min(lowest, z_v);
+                    highest = std::max(highest, z_v);
+                  }
+              if (phi_a * phi_b < 0)
+                {
+                  const double z = z_a + (z_b - z_a) * phi_a / (phi_a - phi_b);
+                  lowest         = std::min(lowest, z);
+                  highest        = std::max(highest, z);
+                }
+            }
+      const MPI_Comm comm = context.mpi_communicator;
+      return {Utilities::MPI::min(lowest, comm),
+              Utilities::MPI::max(highest, comm)};
+    }
+
+
+
+    template <int dim>
+    std::pair<double, double>
+    FluidModel<dim>::tensor_eigenvalue_range(const ScalarFields &f) const
+    {
+      double smallest = std::numeric_limits<double>::max();
+      double largest  = std::numeric_limits<double>::lowest();
+      for (const types::global_dof_index i : scalar_owned)
+        if (f.level_set(i) < 0)
+          for (const auto *tensor : {&f.maxwell, &f.total})
+            {
+              SymmetricTensor<2, dim> t;
+              for (unsigned int c = 0; c < n_tensor_components; ++c)
+                t[SymmetricTensor<2, dim>::unrolled_to_component_indices(c)] =
+                  (*tensor)[c](i);
+              const auto values = eigenvalues(t);
+              smallest          = std::min(smallest, values[dim - 1]);
+              largest           = std::max(largest, values[0]);
+            }
+      const MPI_Comm comm = context.mpi_communicator;
+      return {Utilities::MPI::min(smallest, comm),
+              Utilities::MPI::max(largest, comm)};
+    }
+
+
+
+    template class FluidModel<2>;
+    template class FluidModel<3>;
+  } // namespace Fluid
+} // namespace Spheroid
