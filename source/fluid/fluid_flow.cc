@@ -20,8 +20,9 @@
 #include <deal.II/non_matching/fe_immersed_values.h>
 #include <deal.II/non_matching/quadrature_generator.h>
 
+#include <spheroid/core/von_mises.h>
+#include <spheroid/fluid/field_tools.h>
 #include <spheroid/fluid/fluid_model.h>
-#include <spheroid/fluid/indicators.h>
 
 #include <cmath>
 
@@ -62,13 +63,8 @@ namespace Spheroid
       FullMatrix<double>                   cell_matrix(n_dofs, n_dofs);
       dealii::Vector<double>               cell_rhs(n_dofs);
       std::vector<types::global_dof_index> dof_indices(n_dofs);
-      std::vector<double>                  level_set(n_q);
-      std::array<std::vector<double>, n_tensor_components> A_values, B_values;
-      for (unsigned int c = 0; c < n_tensor_components; ++c)
-        {
-          A_values[c].resize(n_q);
-          B_values[c].resize(n_q);
-        }
+      ScalarValuesAtPoints<dim>            scalars(n_q);
+      const std::vector<double>           &level_set = scalars.level_set;
       std::vector<Tensor<1, dim>>          v_now(n_q), v_before(n_q);
       std::vector<Tensor<1, dim>>          phi(n_dofs);
       std::vector<Tensor<2, dim>>          grad_phi(n_dofs);
@@ -94,20 +90,9 @@ namespace Spheroid
         if (cell->is_locally_owned())
           {
             flow_values.reinit(cell);
-            const typename DoFHandler<dim>::active_cell_iterator scalar_cell(
-              &context.triangulation,
-              cell->level(),
-              cell->index(),
-              &scalar_dof_handler);
+            const auto scalar_cell = same_cell<dim>(cell, scalar_dof_handler);
             scalar_values.reinit(scalar_cell);
-            scalar_values.get_function_values(transported.level_set, level_set);
-            for (unsigned int c = 0; c < n_tensor_components; ++c)
-              {
-                scalar_values.get_function_values(transported.maxwell[c],
-                                                  A_values[c]);
-                scalar_values.get_function_values(transported.total[c],
-                                                  B_values[c]);
-              }
+            scalars.evaluate(scalar_values, transported);
             flow_values[velocity].get_function_values(flow_solution, v_now);
             flow_values[velocity].get_function_values(previous_iterate,
                                                       v_before);
@@ -122,8 +107,9 @@ namespace Spheroid
                   1 - smoothed_heaviside(2 * eps - level_set[q], eps);
                 const double eta = H * moduli.solvent_viscosity +
                                    (1 - H) * parameters.ambient_viscosity;
-                const ElasticTensors<dim>  tensors{tensor_at<dim>(A_values, q),
-                                                  tensor_at<dim>(B_values, q)};
+                const ElasticTensors<dim> tensors{
+                  tensor_at<dim>(scalars.maxwell, q),
+                  tensor_at<dim>(scalars.total, q)};
                 const StressPredictor<dim> predictor =
                   law.stress_predictor(tensors);
                 const Tensor<2, dim> Q = predictor.elastic_viscosity;
@@ -322,56 +308,38 @@ namespace Spheroid
                                   quadrature,
                                   update_values);
       const unsigned int                   n_q = quadrature.size();
-      std::vector<double>                  level_set(n_q), pressures(n_q);
+      std::vector<double>                  pressures(n_q);
       std::vector<SymmetricTensor<2, dim>> rates(n_q);
-      std::array<std::vector<double>, n_tensor_components> A_values, B_values;
-      for (unsigned int c = 0; c < n_tensor_components; ++c)
-        {
-          A_values[c].resize(n_q);
-          B_values[c].resize(n_q);
-        }
-      const double        eps = smoothing_width();
+      ScalarValuesAtPoints<dim>            scalars(n_q);
+      const double                         eps = smoothing_width();
       std::vector<double> von_mises(context.triangulation.n_active_cells(), 0);
 
       for (const auto &cell : flow_dof_handler.active_cell_iterators())
         if (cell->is_locally_owned())
           {
             flow_values.reinit(cell);
-            const typename DoFHandler<dim>::active_cell_iterator scalar_cell(
-              &context.triangulation,
-              cell->level(),
-              cell->index(),
-              &scalar_dof_handler);
+            const auto scalar_cell = same_cell<dim>(cell, scalar_dof_handler);
             scalar_values.reinit(scalar_cell);
-            scalar_values.get_function_values(fields.level_set, level_set);
-            for (unsigned int c = 0; c < n_tensor_components; ++c)
-              {
-                scalar_values.get_function_values(fields.maxwell[c],
-                                                  A_values[c]);
-                scalar_values.get_function_values(fields.total[c], B_values[c]);
-              }
+            scalars.evaluate(scalar_values, fields);
             flow_values[velocity].get_function_symmetric_gradients(
               flow_solution, rates);
             flow_values[pressure].get_function_values(flow_solution, pressures);
             double integral = 0, measure = 0;
             for (unsigned int q = 0; q < n_q; ++q)
               {
-                const double H = smoothed_heaviside(-level_set[q], eps);
+                const double H = smoothed_heaviside(-scalars.level_set[q], eps);
                 const SymmetricTensor<2, dim> tau =
                   H * law.extra_stress(rates[q],
-                                       {tensor_at<dim>(A_values, q),
-                                        tensor_at<dim>(B_values, q)}) +
+                                       {tensor_at<dim>(scalars.maxwell, q),
+                                        tensor_at<dim>(scalars.total, q)}) +
                   (1 - H) * 2 * parameters.ambient_viscosity * rates[q];
-                // Cauchy stress embedded in 3D: in planar flow the
-                // out-of-plane stress is -p.
-                SymmetricTensor<2, 3> sigma;
-                for (unsigned int a = 0; a < dim; ++a)
-                  for (unsigned int b = a; b < dim; ++b)
-                    sigma[a][b] = tau[a][b];
-                for (unsigned int a = 0; a < 3; ++a)
-                  sigma[a][a] -= pressures[q];
-                const SymmetricTensor<2, 3> s = deviator(sigma);
-                integral += std::sqrt(1.5 * (s * s)) * flow_values.JxW(q);
+                // Cauchy stress -p I + tau; in planar flow the out-of-plane
+                // stress is -p (tau_33 = 0).
+                integral +=
+                  von_mises_stress<dim>(tau - pressures[q] *
+                                                unit_symmetric_tensor<dim>(),
+                                        -pressures[q]) *
+                  flow_values.JxW(q);
                 measure += flow_values.JxW(q);
               }
             von_mises[cell->active_cell_index()] = integral / measure;

@@ -13,8 +13,8 @@
 #include <deal.II/non_matching/fe_immersed_values.h>
 #include <deal.II/non_matching/quadrature_generator.h>
 
+#include <spheroid/fluid/field_tools.h>
 #include <spheroid/fluid/fluid_model.h>
-#include <spheroid/fluid/indicators.h>
 
 #include <cmath>
 #include <limits>
@@ -27,13 +27,13 @@ namespace Spheroid
 
     namespace
     {
+      /// SUPG parameter of implicit Euler for advection with speed |u| on a
+      /// cell of size h.
       template <int dim>
-      typename DoFHandler<dim>::active_cell_iterator
-      same_cell(const typename DoFHandler<dim>::active_cell_iterator &cell,
-                const DoFHandler<dim>                                &other)
+      double
+      supg_parameter(const double dt, const Tensor<1, dim> &u, const double h)
       {
-        return typename DoFHandler<dim>::active_cell_iterator(
-          &cell->get_triangulation(), cell->level(), cell->index(), &other);
+        return 1 / std::sqrt(4 / (dt * dt) + 4 * u.norm_square() / (h * h));
       }
     } // namespace
 
@@ -68,9 +68,7 @@ namespace Spheroid
             cell_matrix    = 0;
             for (unsigned int q = 0; q < n_q; ++q)
               {
-                const double delta =
-                  1 / std::sqrt(4 / (step_length * step_length) +
-                                4 * u[q].norm_square() / (h * h));
+                const double delta = supg_parameter(step_length, u[q], h);
                 for (unsigned int i = 0; i < n_dofs; ++i)
                   {
                     const double test =
@@ -199,9 +197,7 @@ namespace Spheroid
                 cell_rhs       = 0;
                 for (unsigned int q = 0; q < n_q; ++q)
                   {
-                    const double delta =
-                      1 / std::sqrt(4 / (step_length * step_length) +
-                                    4 * u[q].norm_square() / (h * h));
+                    const double delta = supg_parameter(step_length, u[q], h);
                     for (unsigned int i = 0; i < n_dofs; ++i)
                       cell_rhs(i) +=
                         c_old[q] / step_length *
@@ -255,14 +251,8 @@ namespace Spheroid
       const unsigned int                   n_dofs = scalar_fe.n_dofs_per_cell();
       std::vector<types::global_dof_index> dof_indices(n_dofs);
       std::vector<Tensor<2, dim>>          L(n_q);
-      std::vector<double>                  phi(n_q);
-      std::array<std::vector<double>, n_tensor_components> A_values, B_values;
-      for (unsigned int c = 0; c < n_tensor_components; ++c)
-        {
-          A_values[c].resize(n_q);
-          B_values[c].resize(n_q);
-        }
-      const double eps = smoothing_width();
+      ScalarValuesAtPoints<dim>            scalars(n_q);
+      const double                         eps = smoothing_width();
 
       // Sums over the cells around each node, writable on ghost nodes too.
       const MPI_Comm comm = context.mpi_communicator;
@@ -281,27 +271,20 @@ namespace Spheroid
             scalar_values.reinit(cell);
             flow_values.reinit(same_cell<dim>(cell, flow_dof_handler));
             flow_values[velocity].get_function_gradients(velocity_field, L);
-            for (unsigned int c = 0; c < n_tensor_components; ++c)
-              {
-                scalar_values.get_function_values(transported.maxwell[c],
-                                                  A_values[c]);
-                scalar_values.get_function_values(transported.total[c],
-                                                  B_values[c]);
-              }
+            scalars.evaluate(scalar_values, transported);
             cell->get_dof_indices(dof_indices);
-            scalar_values.get_function_values(transported.level_set, phi);
             for (unsigned int q = 0; q < n_q; ++q)
               {
                 // Only sample material updates the tensors: the ambient
                 // medium's velocity gradients (large where it is squeezed
                 // out of a narrow gap) must not leak into the nodes on the
                 // sample's surface.
-                const double H = smoothed_heaviside(-phi[q], eps);
+                const double H = smoothed_heaviside(-scalars.level_set[q], eps);
                 if (H == 0 || !law.admissible(L[q]))
                   continue;
                 const ElasticTensors<dim> tensors =
-                  law.updated_tensors({tensor_at<dim>(A_values, q),
-                                       tensor_at<dim>(B_values, q)},
+                  law.updated_tensors({tensor_at<dim>(scalars.maxwell, q),
+                                       tensor_at<dim>(scalars.total, q)},
                                       L[q]);
                 for (unsigned int i = 0; i < n_dofs; ++i)
                   {

@@ -13,6 +13,7 @@
 #include <deal.II/fe/fe_values.h>
 #include <deal.II/grid/filtered_iterator.h>
 
+#include <spheroid/core/von_mises.h>
 #include <spheroid/solid/solid_model.h>
 
 #include <algorithm>
@@ -473,14 +474,8 @@ namespace Spheroid
                                        pressures[q],
                                        point_history[q]->state) /
                   J;
-                SymmetricTensor<2, 3> sigma_3d;
-                for (unsigned int a = 0; a < dim; ++a)
-                  for (unsigned int b = a; b < dim; ++b)
-                    sigma_3d[a][b] = sigma[a][b];
-                if (dim == 2)
-                  sigma_3d[2][2] = -pressures[q];
-                const SymmetricTensor<2, 3> s = deviator(sigma_3d);
-                integral += std::sqrt(1.5 * (s * s)) * fe_values.JxW(q);
+                integral += von_mises_stress<dim>(sigma, -pressures[q]) *
+                            fe_values.JxW(q);
                 measure += fe_values.JxW(q);
               }
             von_mises[cell->active_cell_index()] = integral / measure;

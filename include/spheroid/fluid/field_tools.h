@@ -1,0 +1,106 @@
+#ifndef spheroid_fluid_field_tools_h
+#define spheroid_fluid_field_tools_h
+
+#include <deal.II/base/numbers.h>
+#include <deal.II/base/symmetric_tensor.h>
+#include <deal.II/dofs/dof_handler.h>
+#include <deal.II/fe/fe_values.h>
+
+#include <array>
+#include <cmath>
+#include <vector>
+
+namespace Spheroid
+{
+  namespace Fluid
+  {
+    /// Smoothed Heaviside of @p s over the half-width @p eps: 0 below -eps,
+    /// 1 above eps, C1 in between (the sample indicator is this of -phi).
+    inline double
+    smoothed_heaviside(const double s, const double eps)
+    {
+      if (s <= -eps)
+        return 0;
+      if (s >= eps)
+        return 1;
+      return 0.5 *
+             (1 + s / eps +
+              std::sin(dealii::numbers::PI * s / eps) / dealii::numbers::PI);
+    }
+
+    /// Its derivative, a smoothed delta function.
+    inline double
+    smoothed_delta(const double s, const double eps)
+    {
+      if (std::abs(s) >= eps)
+        return 0;
+      return 0.5 / eps * (1 + std::cos(dealii::numbers::PI * s / eps));
+    }
+
+    /// The symmetric tensor at quadrature point @p q from the values of its
+    /// independent components (deal.II's unrolled order).
+    template <int dim>
+    dealii::SymmetricTensor<2, dim>
+    tensor_at(
+      const std::array<
+        std::vector<double>,
+        dealii::SymmetricTensor<2, dim>::n_independent_components> &values,
+      const unsigned int                                            q)
+    {
+      dealii::SymmetricTensor<2, dim> t;
+      for (unsigned int c = 0; c < t.n_independent_components; ++c)
+        t[dealii::SymmetricTensor<2, dim>::unrolled_to_component_indices(c)] =
+          values[c][q];
+      return t;
+    }
+
+    /// The cell of @p other (on the same mesh) that is @p cell.
+    template <int dim>
+    typename dealii::DoFHandler<dim>::active_cell_iterator
+    same_cell(
+      const typename dealii::DoFHandler<dim>::active_cell_iterator &cell,
+      const dealii::DoFHandler<dim>                                &other)
+    {
+      return typename dealii::DoFHandler<dim>::active_cell_iterator(
+        &cell->get_triangulation(), cell->level(), cell->index(), &other);
+    }
+
+    /// Level set and tensor components at the quadrature points of a cell.
+    template <int dim>
+    struct ScalarValuesAtPoints
+    {
+      static constexpr unsigned int n_components =
+        dealii::SymmetricTensor<2, dim>::n_independent_components;
+
+      explicit ScalarValuesAtPoints(const unsigned int n_points)
+        : level_set(n_points)
+      {
+        for (unsigned int c = 0; c < n_components; ++c)
+          {
+            maxwell[c].resize(n_points);
+            total[c].resize(n_points);
+          }
+      }
+
+      /// Fills the values from @p fields (anything with level_set, maxwell[c]
+      /// and total[c]) with @p values reinitialised on the cell.
+      template <class Fields>
+      void
+      evaluate(const dealii::FEValues<dim> &values, const Fields &fields)
+      {
+        values.get_function_values(fields.level_set, level_set);
+        for (unsigned int c = 0; c < n_components; ++c)
+          {
+            values.get_function_values(fields.maxwell[c], maxwell[c]);
+            values.get_function_values(fields.total[c], total[c]);
+          }
+      }
+
+      std::vector<double>                           level_set;
+      std::array<std::vector<double>, n_components> maxwell;
+      std::array<std::vector<double>, n_components> total;
+    };
+  } // namespace Fluid
+} // namespace Spheroid
+
+#endif
