@@ -59,14 +59,15 @@ namespace Spheroid
      * t_n+1:
      *   1. Stokes for the velocity of t_n+1 with the stress linearised about
      *      the tensors of t_n (FluidLaw::stress_predictor), the ambient
-     *      Newtonian medium outside, and the plates as a penalty forcing in
-     *      the plate regions: no-slip for the ambient medium, unilateral
-     *      (push, never pull) for the sample, frictionless or sticking; the
-     *      unilateral switch is iterated to a fixed active set;
+     *      Newtonian medium outside, and the plates: on the sample's surface
+     *      (the zero level set, cut-cell quadrature) the solid's unilateral
+     *      penalty law (push, never pull; frictionless or sticking), iterated
+     *      to a fixed active set; in the plate regions a penalty forcing that
+     *      keeps the ambient medium from flowing through the plates;
      *   2. transport of phi, A1, B with that velocity (implicit Euler, SUPG);
      *   3. the tensors' local update with the new velocity gradient
      *      (FluidLaw::updated_tensors at quadrature points, lumped L2
-     *      projection back to the Q1 nodes);
+     *      projection weighted by the sample indicator back to the nodes);
      *   4. a constant shift of phi that restores the sample volume.
      * See doc/fluid-model.md.
      */
