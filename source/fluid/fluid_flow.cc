@@ -1,19 +1,22 @@
-// The fluid's Stokes problem of one step, with the plates as a penalty
-// forcing, and the von Mises stress of the result.
+// The fluid's Stokes problem of one step, with the plates, and the von Mises
+// stress of the result.
 //
 // Momentum with test function w (D(w) its symmetric gradient):
 //   int 2 eta D(v) : D(w) + H (L Q + Q L^T) : D(w) - p div w
-//     + kappa chi [ H_a (v - v_p) . w
-//                   + H_c (active ((v - v_p).n) (w.n) + sticking t-parts) ]
+//     + int kappa chi H_a ((v - v_p).n) (w.n)
+//     + int_Gamma kappa_s [g]_+ (w.n)
 //   = - int H tau_start : D(w),
-// continuity -int q div v = 0, with H the smoothed sample indicator, H_a
-// the ambient indicator (1 where phi > 3 eps, 0 where phi < eps), H_c a
-// sample indicator smoothed over only half a cell,
+// continuity -int q div v = 0.  H is the smoothed sample indicator,
 // eta = H eta_s + (1 - H) eta_ambient, L = grad v, (tau_start, Q) the stress
-// predictor of FluidLaw, chi the indicator of a plate's region (0 at its
-// face, 1 one cell beyond), n the plate normal pointing into the plate, and a
-// sample point "active" while it moves into the plate faster than the plate
-// (the plates push, never pull).  See doc/fluid-model.md.
+// predictor of FluidLaw.  The second line keeps the ambient medium from
+// flowing through a plate: chi is the smoothed indicator of the plate's
+// region, H_a that of the ambient medium clear of the sample (1 where
+// phi > 3 eps, 0 where phi < eps), n the plate normal pointing into the
+// plate, v_p its velocity (with sticking all components of v - v_p).  The
+// third is the solid's unilateral penalty on the sample's surface Gamma (the
+// zero level set): g = d + dt v.n, d the depth of the surface point beyond
+// the plate's face at t_n+1; the plates push, never pull.  See
+// doc/fluid-model.md.
 
 #include <deal.II/fe/fe_values.h>
 #include <deal.II/hp/q_collection.h>
