@@ -27,6 +27,7 @@
 #include <spheroid/fluid/field_tools.h>
 #include <spheroid/fluid/fluid_model.h>
 
+#include <array>
 #include <cmath>
 
 namespace Spheroid
@@ -69,10 +70,21 @@ namespace Spheroid
       ScalarValuesAtPoints<dim>            scalars(n_q);
       const std::vector<double>           &level_set = scalars.level_set;
       std::vector<Tensor<1, dim>>          v_now(n_q), v_before(n_q);
-      std::vector<Tensor<1, dim>>          phi(n_dofs);
-      std::vector<Tensor<2, dim>>          grad_phi(n_dofs);
-      std::vector<SymmetricTensor<2, dim>> sym_grad_phi(n_dofs);
-      std::vector<double>                  div_phi(n_dofs), psi(n_dofs);
+      // The velocity shape functions of node I are N_I e_a, with local
+      // indices node_dofs[I][a]: the kernel works on node pairs.
+      const unsigned int n_nodes = flow_fe.base_element(0).n_dofs_per_cell();
+      std::vector<std::array<unsigned int, dim>> node_dofs(n_nodes);
+      std::vector<unsigned int>                  pressure_dofs;
+      for (unsigned int i = 0; i < n_dofs; ++i)
+        {
+          const auto [component, index] = flow_fe.system_to_component_index(i);
+          if (component < dim)
+            node_dofs[index][component] = i;
+          else
+            pressure_dofs.push_back(i);
+        }
+      std::vector<double>         N(n_nodes), psi(pressure_dofs.size());
+      std::vector<Tensor<1, dim>> g(n_nodes), Qg(n_nodes), tau_g(n_nodes);
 
       const double       eps    = smoothing_width();
       const FluidModuli &moduli = law.moduli();
@@ -117,14 +129,15 @@ namespace Spheroid
                   law.stress_predictor(tensors);
                 const Tensor<2, dim> Q = predictor.elastic_viscosity;
 
-                for (unsigned int k = 0; k < n_dofs; ++k)
+                for (unsigned int I = 0; I < n_nodes; ++I)
                   {
-                    phi[k]          = flow_values[velocity].value(k, q);
-                    grad_phi[k]     = flow_values[velocity].gradient(k, q);
-                    sym_grad_phi[k] = symmetrize(grad_phi[k]);
-                    div_phi[k]      = trace(grad_phi[k]);
-                    psi[k]          = flow_values[pressure].value(k, q);
+                    N[I]     = flow_values.shape_value(node_dofs[I][0], q);
+                    g[I]     = flow_values.shape_grad(node_dofs[I][0], q);
+                    Qg[I]    = Q * g[I];
+                    tau_g[I] = predictor.stress_at_start * g[I];
                   }
+                for (unsigned int P_ = 0; P_ < pressure_dofs.size(); ++P_)
+                  psi[P_] = flow_values.shape_value(pressure_dofs[P_], q);
 
                 // The ambient medium cannot flow through a plate (with
                 // sticking it also moves with it tangentially): a penalty
@@ -156,21 +169,40 @@ namespace Spheroid
                         (P_plate * (v_now[q] - v_plate)) * n * JxW;
                   }
 
-                for (unsigned int i = 0; i < n_dofs; ++i)
+                // Node pair (I, J), components (a, b), with g = grad N:
+                //   2 eta D(N_J e_b) : D(N_I e_a)
+                //     = eta (delta_ab gI.gJ + gI_b gJ_a),
+                //   H (L Q + Q L^T) : D(w)
+                //     = H (delta_ab (Q gJ).gI + gI_b (Q gJ)_a),
+                //   P N_J e_b . N_I e_a = P_ab N_I N_J,
+                // and the pressure couplings -psi gI_a.
+                for (unsigned int I = 0; I < n_nodes; ++I)
                   {
-                    cell_rhs(i) +=
-                      (-H * (predictor.stress_at_start * sym_grad_phi[i]) +
-                       P_vp * phi[i]) *
-                      JxW;
-                    for (unsigned int j = 0; j < n_dofs; ++j)
-                      cell_matrix(i, j) +=
-                        (2 * eta * (sym_grad_phi[j] * sym_grad_phi[i]) +
-                         2 * H *
-                           (symmetrize(Tensor<2, dim>(grad_phi[j] * Q)) *
-                            sym_grad_phi[i]) +
-                         (P * phi[j]) * phi[i] - psi[j] * div_phi[i] -
-                         psi[i] * div_phi[j]) *
-                        JxW;
+                    for (unsigned int a = 0; a < dim; ++a)
+                      cell_rhs(node_dofs[I][a]) +=
+                        (-H * tau_g[I][a] + P_vp[a] * N[I]) * JxW;
+                    for (unsigned int J = 0; J < n_nodes; ++J)
+                      {
+                        const double viscous = eta * (g[I] * g[J]);
+                        const double elastic = H * (Qg[J] * g[I]);
+                        const double mass    = N[I] * N[J];
+                        for (unsigned int a = 0; a < dim; ++a)
+                          for (unsigned int b = 0; b < dim; ++b)
+                            cell_matrix(node_dofs[I][a], node_dofs[J][b]) +=
+                              ((a == b ? viscous + elastic : 0.) +
+                               eta * g[I][b] * g[J][a] +
+                               H * g[I][b] * Qg[J][a] + P[a][b] * mass) *
+                              JxW;
+                      }
+                    for (unsigned int P_ = 0; P_ < pressure_dofs.size(); ++P_)
+                      for (unsigned int a = 0; a < dim; ++a)
+                        {
+                          const double coupling = -psi[P_] * g[I][a] * JxW;
+                          cell_matrix(node_dofs[I][a], pressure_dofs[P_]) +=
+                            coupling;
+                          cell_matrix(pressure_dofs[P_], node_dofs[I][a]) +=
+                            coupling;
+                        }
                   }
               }
             if (!plates.plates.empty() && is_cut(scalar_cell))
