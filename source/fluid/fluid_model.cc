@@ -332,9 +332,9 @@ namespace Spheroid
           return status;
         }
       status.converged = true;
-      status.summary   = "Stokes solves " + std::to_string(contact_iterations) +
-                       ", pushed points " +
-                       std::to_string(measures.active_points);
+      status.summary =
+        "Stokes solves " + std::to_string(status.n_linear_iterations) +
+        ", pushed surface points " + std::to_string(measures.active_points);
       return status;
     }
 
