@@ -41,7 +41,10 @@ namespace Spheroid
 
     template <int dim>
     void
-    FluidModel<dim>::assemble_transport(const Vector &velocity_field)
+    FluidModel<dim>::assemble_transport(
+      const Vector                      &velocity_field,
+      const std::vector<const Vector *> &sources,
+      std::vector<Vector>               &right_hand_sides)
     {
       TimerOutput::Scope scope(context.timer, "transport assembly");
       const FEValuesExtractors::Vector velocity(0);
@@ -51,103 +54,114 @@ namespace Spheroid
                                   update_values | update_gradients |
                                     update_JxW_values);
       FEValues<dim> flow_values(mapping, flow_fe, quadrature, update_values);
-      const unsigned int                   n_q    = quadrature.size();
-      const unsigned int                   n_dofs = scalar_fe.n_dofs_per_cell();
-      FullMatrix<double>                   cell_matrix(n_dofs, n_dofs);
+      // At open faces where the medium flows in, each field keeps the value
+      // it had there (far field), imposed weakly by the upwind flux
+      // int |u.n| (c - c_old) N ds.
+      const QGauss<dim - 1> face_quadrature(2);
+      FEFaceValues<dim>     face_values(mapping,
+                                    scalar_fe,
+                                    face_quadrature,
+                                    update_values | update_normal_vectors |
+                                      update_JxW_values);
+      FEFaceValues<dim>     flow_face_values(mapping,
+                                         flow_fe,
+                                         face_quadrature,
+                                         update_values);
+
+      const unsigned int                  n_q      = quadrature.size();
+      const unsigned int                  n_face_q = face_quadrature.size();
+      const unsigned int                  n_dofs = scalar_fe.n_dofs_per_cell();
+      const unsigned int                  n_fields = sources.size();
+      FullMatrix<double>                  cell_matrix(n_dofs, n_dofs);
+      std::vector<dealii::Vector<double>> cell_rhs(
+        n_fields, dealii::Vector<double>(n_dofs));
       std::vector<types::global_dof_index> dof_indices(n_dofs);
-      std::vector<Tensor<1, dim>>          u(n_q);
+      std::vector<Tensor<1, dim>>          u(n_q), u_face(n_face_q);
+      std::vector<std::vector<double>>     c_old(n_fields,
+                                             std::vector<double>(n_q)),
+        c_face(n_fields, std::vector<double>(n_face_q));
+      std::vector<double> test(n_dofs);
 
       transport_matrix = 0;
+      for (Vector &rhs : right_hand_sides)
+        rhs = 0;
       for (const auto &cell : scalar_dof_handler.active_cell_iterators())
         if (cell->is_locally_owned())
           {
             scalar_values.reinit(cell);
             flow_values.reinit(same_cell<dim>(cell, flow_dof_handler));
             flow_values[velocity].get_function_values(velocity_field, u);
+            for (unsigned int k = 0; k < n_fields; ++k)
+              scalar_values.get_function_values(*sources[k], c_old[k]);
             const double h = cell->diameter() / std::sqrt(1. * dim);
             cell_matrix    = 0;
+            for (auto &r : cell_rhs)
+              r = 0;
             for (unsigned int q = 0; q < n_q; ++q)
               {
                 const double delta = supg_parameter(step_length, u[q], h);
+                const double JxW   = scalar_values.JxW(q);
+                for (unsigned int i = 0; i < n_dofs; ++i)
+                  test[i] = scalar_values.shape_value(i, q) +
+                            delta * (u[q] * scalar_values.shape_grad(i, q));
                 for (unsigned int i = 0; i < n_dofs; ++i)
                   {
-                    const double test =
-                      scalar_values.shape_value(i, q) +
-                      delta * (u[q] * scalar_values.shape_grad(i, q));
                     for (unsigned int j = 0; j < n_dofs; ++j)
                       cell_matrix(i, j) +=
                         (scalar_values.shape_value(j, q) / step_length +
                          u[q] * scalar_values.shape_grad(j, q)) *
-                        test * scalar_values.JxW(q);
+                        test[i] * JxW;
+                    for (unsigned int k = 0; k < n_fields; ++k)
+                      cell_rhs[k](i) +=
+                        c_old[k][q] / step_length * test[i] * JxW;
                   }
               }
-            add_inflow_terms(
-              cell, velocity_field, &cell_matrix, nullptr, velocity_field);
+
+            if (cell->at_boundary())
+              for (const unsigned int f : cell->face_indices())
+                if (cell->face(f)->at_boundary() &&
+                    cell->face(f)->boundary_id() ==
+                      Geometry::BoundaryId::free_surface)
+                  {
+                    face_values.reinit(cell, f);
+                    flow_face_values.reinit(same_cell<dim>(cell,
+                                                           flow_dof_handler),
+                                            f);
+                    flow_face_values[velocity].get_function_values(
+                      velocity_field, u_face);
+                    for (unsigned int k = 0; k < n_fields; ++k)
+                      face_values.get_function_values(*sources[k], c_face[k]);
+                    for (unsigned int q = 0; q < n_face_q; ++q)
+                      {
+                        const double inflow =
+                          -(u_face[q] * face_values.normal_vector(q));
+                        if (inflow <= 0)
+                          continue;
+                        for (unsigned int i = 0; i < n_dofs; ++i)
+                          {
+                            const double w = inflow *
+                                             face_values.shape_value(i, q) *
+                                             face_values.JxW(q);
+                            for (unsigned int j = 0; j < n_dofs; ++j)
+                              cell_matrix(i, j) +=
+                                w * face_values.shape_value(j, q);
+                            for (unsigned int k = 0; k < n_fields; ++k)
+                              cell_rhs[k](i) += w * c_face[k][q];
+                          }
+                      }
+                  }
+
             cell->get_dof_indices(dof_indices);
             scalar_constraints.distribute_local_to_global(cell_matrix,
                                                           dof_indices,
                                                           transport_matrix);
+            for (unsigned int k = 0; k < n_fields; ++k)
+              scalar_constraints.distribute_local_to_global(
+                cell_rhs[k], dof_indices, right_hand_sides[k]);
           }
       transport_matrix.compress(VectorOperation::add);
-    }
-
-
-
-    template <int dim>
-    void
-    FluidModel<dim>::add_inflow_terms(
-      const typename DoFHandler<dim>::active_cell_iterator &cell,
-      const Vector                                         &velocity_field,
-      FullMatrix<double>                                   *cell_matrix,
-      dealii::Vector<double>                               *cell_rhs,
-      const Vector                                         &old_field) const
-    {
-      // Where the medium flows in through an open face, the field keeps the
-      // value it had there (far field), imposed weakly by the upwind flux
-      // int |u.n| (c - c_old) N ds.
-      if (!cell->at_boundary())
-        return;
-      const FEValuesExtractors::Vector velocity(0);
-      const QGauss<dim - 1>            face_quadrature(2);
-      FEFaceValues<dim>                face_values(mapping,
-                                    scalar_fe,
-                                    face_quadrature,
-                                    update_values | update_normal_vectors |
-                                      update_JxW_values);
-      FEFaceValues<dim>                flow_face_values(mapping,
-                                         flow_fe,
-                                         face_quadrature,
-                                         update_values);
-      std::vector<Tensor<1, dim>>      u(face_quadrature.size());
-      std::vector<double>              c_old(face_quadrature.size());
-      for (const unsigned int f : cell->face_indices())
-        if (cell->face(f)->at_boundary() &&
-            cell->face(f)->boundary_id() == Geometry::BoundaryId::free_surface)
-          {
-            face_values.reinit(cell, f);
-            flow_face_values.reinit(same_cell<dim>(cell, flow_dof_handler), f);
-            flow_face_values[velocity].get_function_values(velocity_field, u);
-            if (cell_rhs != nullptr)
-              face_values.get_function_values(old_field, c_old);
-            for (unsigned int q = 0; q < face_quadrature.size(); ++q)
-              {
-                const double inflow = -(u[q] * face_values.normal_vector(q));
-                if (inflow <= 0)
-                  continue;
-                for (unsigned int i = 0; i < scalar_fe.n_dofs_per_cell(); ++i)
-                  {
-                    const double w = inflow * face_values.shape_value(i, q) *
-                                     face_values.JxW(q);
-                    if (cell_rhs != nullptr)
-                      (*cell_rhs)(i) += w * c_old[q];
-                    if (cell_matrix != nullptr)
-                      for (unsigned int j = 0; j < scalar_fe.n_dofs_per_cell();
-                           ++j)
-                        (*cell_matrix)(i, j) +=
-                          w * face_values.shape_value(j, q);
-                  }
-              }
-          }
+      for (Vector &rhs : right_hand_sides)
+        rhs.compress(VectorOperation::add);
     }
 
 
@@ -158,71 +172,32 @@ namespace Spheroid
                                ScalarFields       &to,
                                const Vector       &velocity_field)
     {
-      const FEValuesExtractors::Vector velocity(0);
-      assemble_transport(velocity_field);
-
-      FEValues<dim> scalar_values(mapping,
-                                  scalar_fe,
-                                  quadrature,
-                                  update_values | update_gradients |
-                                    update_JxW_values);
-      FEValues<dim> flow_values(mapping, flow_fe, quadrature, update_values);
-      const unsigned int                   n_q    = quadrature.size();
-      const unsigned int                   n_dofs = scalar_fe.n_dofs_per_cell();
-      dealii::Vector<double>               cell_rhs(n_dofs);
-      std::vector<types::global_dof_index> dof_indices(n_dofs);
-      std::vector<Tensor<1, dim>>          u(n_q);
-      std::vector<double>                  c_old(n_q);
-
-      std::vector<std::pair<const Vector *, Vector *>> pairs = {
-        {&from.level_set, &to.level_set}};
+      std::vector<const Vector *> sources = {&from.level_set};
+      std::vector<Vector *>       targets = {&to.level_set};
       for (unsigned int c = 0; c < n_tensor_components; ++c)
         {
-          pairs.emplace_back(&from.maxwell[c], &to.maxwell[c]);
-          pairs.emplace_back(&from.total[c], &to.total[c]);
+          sources.push_back(&from.maxwell[c]);
+          targets.push_back(&to.maxwell[c]);
+          sources.push_back(&from.total[c]);
+          targets.push_back(&to.total[c]);
         }
+      std::vector<Vector> right_hand_sides(sources.size(),
+                                           Vector(scalar_owned,
+                                                  context.mpi_communicator));
+      // One matrix and all right-hand sides in one pass over the cells; one
+      // factorisation for all fields.
+      assemble_transport(velocity_field, sources, right_hand_sides);
 
-      bool factorised = false;
-      for (const auto &[source, target] : pairs)
+      TimerOutput::Scope scope(context.timer, "transport solve");
+      for (unsigned int k = 0; k < sources.size(); ++k)
         {
-          transport_rhs = 0;
-          for (const auto &cell : scalar_dof_handler.active_cell_iterators())
-            if (cell->is_locally_owned())
-              {
-                scalar_values.reinit(cell);
-                flow_values.reinit(same_cell<dim>(cell, flow_dof_handler));
-                flow_values[velocity].get_function_values(velocity_field, u);
-                scalar_values.get_function_values(*source, c_old);
-                const double h = cell->diameter() / std::sqrt(1. * dim);
-                cell_rhs       = 0;
-                for (unsigned int q = 0; q < n_q; ++q)
-                  {
-                    const double delta = supg_parameter(step_length, u[q], h);
-                    for (unsigned int i = 0; i < n_dofs; ++i)
-                      cell_rhs(i) +=
-                        c_old[q] / step_length *
-                        (scalar_values.shape_value(i, q) +
-                         delta * (u[q] * scalar_values.shape_grad(i, q))) *
-                        scalar_values.JxW(q);
-                  }
-                add_inflow_terms(
-                  cell, velocity_field, nullptr, &cell_rhs, *source);
-                cell->get_dof_indices(dof_indices);
-                scalar_constraints.distribute_local_to_global(cell_rhs,
-                                                              dof_indices,
-                                                              transport_rhs);
-              }
-          transport_rhs.compress(VectorOperation::add);
-          {
-            TimerOutput::Scope scope(context.timer, "transport solve");
-            transport_solver.solve(transport_matrix,
-                                   transport_owned_solution,
-                                   transport_rhs,
-                                   !factorised);
-          }
-          factorised = true;
+          transport_rhs = right_hand_sides[k];
+          transport_solver.solve(transport_matrix,
+                                 transport_owned_solution,
+                                 transport_rhs,
+                                 k == 0);
           scalar_constraints.distribute(transport_owned_solution);
-          *target = transport_owned_solution;
+          *targets[k] = transport_owned_solution;
         }
     }
 

@@ -132,15 +132,12 @@ namespace Spheroid
         dealii::Vector<double>     &cell_rhs,
         const Vector               &previous_iterate);
       // Transport and the local updates (fluid_transport.cc)
+      /// The transport matrix for @p velocity_field and the right-hand sides
+      /// of the fields @p sources (at t_n), in one pass over the cells.
       void
-      assemble_transport(const Vector &velocity_field);
-      void
-      add_inflow_terms(
-        const typename dealii::DoFHandler<dim>::active_cell_iterator &cell,
-        const Vector               &velocity_field,
-        dealii::FullMatrix<double> *cell_matrix,
-        dealii::Vector<double>     *cell_rhs,
-        const Vector               &old_field) const;
+      assemble_transport(const Vector                      &velocity_field,
+                         const std::vector<const Vector *> &sources,
+                         std::vector<Vector>               &right_hand_sides);
       /// Transports @p from over the step with @p velocity_field into @p to.
       void
       transport(const ScalarFields &from,
