@@ -59,8 +59,7 @@ namespace
     const Spheroid::RunSummary summary = simulator.run();
     if (print)
       {
-        // 2D forces are per unit depth.
-        const char        *force_unit = (dim == 2 ? " uN/m" : " uN");
+        const std::string &force_unit = summary.force_unit;
         std::ostringstream end_of_hold_force;
         end_of_hold_force << std::setprecision(4);
         if (summary.hold_completed)

@@ -176,7 +176,7 @@ namespace Spheroid
          << Loading::LoadingSchedule::phase_name(schedule.phase(t))
          << "  force = " << std::setprecision(3)
          << 1e6 * statistics->last_value("force")
-         << (dim == 2 ? " uN/m" : " uN")
+         << (geometry.force_is_per_unit_depth() ? " uN/m" : " uN")
          << "  height = " << 1e6 * statistics->last_value("height")
          << " um  newton " << status.n_nonlinear_iterations << ": "
          << status.summary;
@@ -287,7 +287,8 @@ namespace Spheroid
         dt_allowed = std::min(dt_max, 2 * dt_allowed);
       }
 
-    summary.n_steps = step;
+    summary.n_steps    = step;
+    summary.force_unit = geometry.force_is_per_unit_depth() ? " uN/m" : " uN";
     timer->print_summary();
     return summary;
   }

@@ -15,7 +15,11 @@
 // plate, v_p its velocity (with sticking all components of v - v_p).  The
 // third is the solid's unilateral penalty on the sample's surface Gamma (the
 // zero level set): g = d + dt v.n, d the depth of the surface point beyond
-// the plate's face at t_n+1; the plates push, never pull.  See
+// the plate's face at t_n+1; the plates push, never pull.
+//
+// The law works on 3D tensors.  In an axisymmetric scene (x_0 = r) the third
+// direction is the hoop one: a velocity N e_r has the hoop rate N/r, which
+// enters D(w), div w and L, and every integral carries 2 pi r.  See
 // doc/fluid-model.md.
 
 #include <deal.II/fe/fe_values.h>
@@ -67,7 +71,8 @@ namespace Spheroid
       FullMatrix<double>                   cell_matrix(n_dofs, n_dofs);
       dealii::Vector<double>               cell_rhs(n_dofs);
       std::vector<types::global_dof_index> dof_indices(n_dofs);
-      ScalarValuesAtPoints<dim>            scalars(n_q);
+      const bool axisymmetric = context.geometry.is_axisymmetric();
+      ScalarValuesAtPoints<dim>            scalars(n_q, axisymmetric);
       const std::vector<double>           &level_set = scalars.level_set;
       std::vector<Tensor<1, dim>>          v_now(n_q), v_before(n_q);
       // The velocity shape functions of node I are N_I e_a, with local
@@ -84,6 +89,7 @@ namespace Spheroid
             pressure_dofs.push_back(i);
         }
       std::vector<double>         N(n_nodes), psi(pressure_dofs.size());
+      std::vector<double>         hoop(n_nodes); // N_I / r, axisymmetric
       std::vector<Tensor<1, dim>> g(n_nodes), Qg(n_nodes), tau_g(n_nodes);
 
       const double       eps    = smoothing_width();
@@ -116,25 +122,31 @@ namespace Spheroid
             cell_rhs    = 0;
             for (unsigned int q = 0; q < n_q; ++q)
               {
-                const double JxW = flow_values.JxW(q);
-                const double H   = smoothed_heaviside(-level_set[q], eps);
+                const Point<dim> &x   = flow_values.quadrature_point(q);
+                const double      JxW = flow_values.JxW(q) *
+                                   context.geometry.measure_weight(x);
+                const double H = smoothed_heaviside(-level_set[q], eps);
                 const double ambient =
                   1 - smoothed_heaviside(2 * eps - level_set[q], eps);
                 const double eta = H * moduli.solvent_viscosity +
                                    (1 - H) * parameters.ambient_viscosity;
-                const ElasticTensors<dim> tensors{
-                  tensor_at<dim>(scalars.maxwell, q),
-                  tensor_at<dim>(scalars.total, q)};
-                const StressPredictor<dim> predictor =
-                  law.stress_predictor(tensors);
-                const Tensor<2, dim> Q = predictor.elastic_viscosity;
+                const StressPredictor<3> predictor =
+                  law.stress_predictor(scalars.tensors(q));
+                const Tensor<2, dim> Q =
+                  leading_block<dim>(predictor.elastic_viscosity);
+                const SymmetricTensor<2, dim> tau_start =
+                  leading_block<dim>(predictor.stress_at_start);
+                // Hoop parts (axisymmetric): Q_thth, tau_thth.
+                const double Q_hoop   = predictor.elastic_viscosity[2][2];
+                const double tau_hoop = predictor.stress_at_start[2][2];
 
                 for (unsigned int I = 0; I < n_nodes; ++I)
                   {
                     N[I]     = flow_values.shape_value(node_dofs[I][0], q);
                     g[I]     = flow_values.shape_grad(node_dofs[I][0], q);
                     Qg[I]    = Q * g[I];
-                    tau_g[I] = predictor.stress_at_start * g[I];
+                    tau_g[I] = tau_start * g[I];
+                    hoop[I]  = axisymmetric ? N[I] / x[0] : 0.;
                   }
                 for (unsigned int P_ = 0; P_ < pressure_dofs.size(); ++P_)
                   psi[P_] = flow_values.shape_value(pressure_dofs[P_], q);
@@ -146,9 +158,8 @@ namespace Spheroid
                 // smoothed surface so that it neither holds the sample back
                 // tangentially nor pulls it when the plate retracts.  The
                 // sample itself meets the plates on its surface (below).
-                Tensor<2, dim>    P;
-                Tensor<1, dim>    P_vp;
-                const Point<dim> &x = flow_values.quadrature_point(q);
+                Tensor<2, dim> P;
+                Tensor<1, dim> P_vp;
                 for (const Contact::RigidPlate &plate : plates.plates)
                   {
                     const double chi = smoothed_heaviside(
@@ -175,12 +186,33 @@ namespace Spheroid
                 //   H (L Q + Q L^T) : D(w)
                 //     = H (delta_ab (Q gJ).gI + gI_b (Q gJ)_a),
                 //   P N_J e_b . N_I e_a = P_ab N_I N_J,
-                // and the pressure couplings -psi gI_a.
+                // and the pressure couplings -psi gI_a; axisymmetric, with
+                // hoop rates hI = N_I / r of the r components (a = b = 0),
+                //   2 eta hI hJ + 2 H Q_thth hI hJ, coupling -psi hI,
+                // and the right-hand side -H tau_thth hI.
+                const double hoop_hoop = 2 * (eta + H * Q_hoop) * JxW;
                 for (unsigned int I = 0; I < n_nodes; ++I)
                   {
                     for (unsigned int a = 0; a < dim; ++a)
                       cell_rhs(node_dofs[I][a]) +=
                         (-H * tau_g[I][a] + P_vp[a] * N[I]) * JxW;
+                    if (axisymmetric)
+                      {
+                        cell_rhs(node_dofs[I][0]) -=
+                          H * tau_hoop * hoop[I] * JxW;
+                        for (unsigned int J = 0; J < n_nodes; ++J)
+                          cell_matrix(node_dofs[I][0], node_dofs[J][0]) +=
+                            hoop_hoop * hoop[I] * hoop[J];
+                        for (unsigned int P_ = 0; P_ < pressure_dofs.size();
+                             ++P_)
+                          {
+                            const double coupling = -psi[P_] * hoop[I] * JxW;
+                            cell_matrix(node_dofs[I][0], pressure_dofs[P_]) +=
+                              coupling;
+                            cell_matrix(pressure_dofs[P_], node_dofs[I][0]) +=
+                              coupling;
+                          }
+                      }
                     for (unsigned int J = 0; J < n_nodes; ++J)
                       {
                         const double viscous = eta * (g[I] * g[J]);
@@ -285,7 +317,8 @@ namespace Spheroid
       for (const unsigned int q : surface_values.quadrature_point_indices())
         {
           const Point<dim> &x   = surface_values.quadrature_point(q);
-          const double      JxW = surface_values.JxW(q);
+          const double      JxW =
+            surface_values.JxW(q) * context.geometry.measure_weight(x);
           for (const Contact::RigidPlate &plate : plates.plates)
             {
               Tensor<1, dim> n, v_plate;
@@ -337,15 +370,17 @@ namespace Spheroid
                                 flow_fe,
                                 quadrature,
                                 update_values | update_gradients |
-                                  update_JxW_values);
+                                  update_quadrature_points | update_JxW_values);
       FEValues<dim>                        scalar_values(mapping,
                                   scalar_fe,
                                   quadrature,
                                   update_values);
       const unsigned int                   n_q = quadrature.size();
       std::vector<double>                  pressures(n_q);
-      std::vector<SymmetricTensor<2, dim>> rates(n_q);
-      ScalarValuesAtPoints<dim>            scalars(n_q);
+      std::vector<Tensor<2, dim>>          gradients(n_q);
+      std::vector<Tensor<1, dim>>          velocities(n_q);
+      const bool                axisymmetric = context.geometry.is_axisymmetric();
+      ScalarValuesAtPoints<dim> scalars(n_q, axisymmetric);
       const double                         eps = smoothing_width();
       std::vector<double> von_mises(context.triangulation.n_active_cells(), 0);
 
@@ -356,25 +391,29 @@ namespace Spheroid
             const auto scalar_cell = same_cell<dim>(cell, scalar_dof_handler);
             scalar_values.reinit(scalar_cell);
             scalars.evaluate(scalar_values, fields);
-            flow_values[velocity].get_function_symmetric_gradients(
-              flow_solution, rates);
+            flow_values[velocity].get_function_gradients(flow_solution,
+                                                         gradients);
+            flow_values[velocity].get_function_values(flow_solution,
+                                                      velocities);
             flow_values[pressure].get_function_values(flow_solution, pressures);
             double integral = 0, measure = 0;
             for (unsigned int q = 0; q < n_q; ++q)
               {
                 const double H = smoothed_heaviside(-scalars.level_set[q], eps);
-                const SymmetricTensor<2, dim> tau =
-                  H * law.extra_stress(rates[q],
-                                       {tensor_at<dim>(scalars.maxwell, q),
-                                        tensor_at<dim>(scalars.total, q)}) +
-                  (1 - H) * 2 * parameters.ambient_viscosity * rates[q];
-                // Cauchy stress -p I + tau; in planar flow the out-of-plane
-                // stress is -p (tau_33 = 0).
-                integral +=
-                  von_mises_stress<dim>(tau - pressures[q] *
-                                                unit_symmetric_tensor<dim>(),
-                                        -pressures[q]) *
-                  flow_values.JxW(q);
+                const double hoop_rate =
+                  axisymmetric ?
+                    velocities[q][0] / flow_values.quadrature_point(q)[0] :
+                    0.;
+                const SymmetricTensor<2, 3> D = symmetrize(
+                  embedded_velocity_gradient<dim>(gradients[q], hoop_rate));
+                // Cauchy stress -p I + tau in 3D (planar flow: tau_33 = 0).
+                const SymmetricTensor<2, 3> tau =
+                  H * law.extra_stress(D, scalars.tensors(q)) +
+                  (1 - H) * 2 * parameters.ambient_viscosity * D;
+                integral += von_mises_stress<3>(tau - pressures[q] *
+                                                        unit_symmetric_tensor<3>(),
+                                                0) *
+                            flow_values.JxW(q);
                 measure += flow_values.JxW(q);
               }
             von_mises[cell->active_cell_index()] = integral / measure;

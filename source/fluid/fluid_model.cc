@@ -131,7 +131,9 @@ namespace Spheroid
                     << context.triangulation.n_global_active_cells()
                     << " cells, " << n_flow << " flow DoFs (Q2-Q1), "
                     << n_scalar << " DoFs per scalar field (Q1: level set and "
-                    << 2 * n_tensor_components << " tensor components)"
+                    << 2 * (n_tensor_components +
+                            (context.geometry.is_axisymmetric() ? 1 : 0))
+                    << " tensor components)"
                     << std::endl;
     }
 
@@ -152,8 +154,8 @@ namespace Spheroid
       flow_constraints.reinit(flow_relevant);
       DoFTools::make_hanging_node_constraints(flow_dof_handler,
                                               flow_constraints);
-      if (context.geometry.is_reduced())
-        for (unsigned int d = 0; d < dim; ++d)
+      for (unsigned int d = 0; d < dim; ++d)
+        if (context.geometry.has_symmetry_plane(d))
           {
             ComponentMask mask(dim + 1, false);
             mask.set(d, true);
@@ -225,6 +227,9 @@ namespace Spheroid
               f->maxwell[c].reinit(scalar_owned, scalar_relevant, comm);
               f->total[c].reinit(scalar_owned, scalar_relevant, comm);
             }
+          // Used in axisymmetric scenes only, kept at 1 (at rest) otherwise.
+          f->maxwell_hoop.reinit(scalar_owned, scalar_relevant, comm);
+          f->total_hoop.reinit(scalar_owned, scalar_relevant, comm);
         }
     }
 
@@ -257,6 +262,9 @@ namespace Spheroid
           fields.maxwell[c] = owned;
           fields.total[c]   = owned;
         }
+      owned               = 1.;
+      fields.maxwell_hoop = owned;
+      fields.total_hoop   = owned;
       flow_solution     = 0;
       old_flow_solution = 0;
     }
@@ -413,6 +421,15 @@ namespace Spheroid
           data_out.add_data_vector(scalar_dof_handler,
                                    fields.total[c],
                                    "B" + suffix);
+        }
+      if (context.geometry.is_axisymmetric())
+        {
+          data_out.add_data_vector(scalar_dof_handler,
+                                   fields.maxwell_hoop,
+                                   "A1_hoop");
+          data_out.add_data_vector(scalar_dof_handler,
+                                   fields.total_hoop,
+                                   "B_hoop");
         }
       const std::vector<double> q = cell_von_mises_stress();
       dealii::Vector<float>     von_mises(q.begin(), q.end());

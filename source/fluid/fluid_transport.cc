@@ -181,6 +181,13 @@ namespace Spheroid
           sources.push_back(&from.total[c]);
           targets.push_back(&to.total[c]);
         }
+      if (context.geometry.is_axisymmetric())
+        {
+          sources.push_back(&from.maxwell_hoop);
+          targets.push_back(&to.maxwell_hoop);
+          sources.push_back(&from.total_hoop);
+          targets.push_back(&to.total_hoop);
+        }
       std::vector<Vector> right_hand_sides(sources.size(),
                                            Vector(scalar_owned,
                                                   context.mpi_communicator));
@@ -221,24 +228,34 @@ namespace Spheroid
       FEValues<dim>                        flow_values(mapping,
                                 flow_fe,
                                 nodal_quadrature,
-                                update_gradients);
+                                update_values | update_gradients |
+                                  update_quadrature_points);
       const unsigned int                   n_q    = nodal_quadrature.size();
       const unsigned int                   n_dofs = scalar_fe.n_dofs_per_cell();
       std::vector<types::global_dof_index> dof_indices(n_dofs);
       std::vector<Tensor<2, dim>>          L(n_q);
-      ScalarValuesAtPoints<dim>            scalars(n_q);
+      std::vector<Tensor<1, dim>>          v(n_q);
+      const bool                axisymmetric = context.geometry.is_axisymmetric();
+      ScalarValuesAtPoints<dim> scalars(n_q, axisymmetric);
       const double                         eps = smoothing_width();
 
       // Sums over the cells around each node, writable on ghost nodes too.
       const MPI_Comm comm = context.mpi_communicator;
       Vector         weight;
       weight.reinit(scalar_owned, scalar_relevant, comm, true);
-      std::array<Vector, n_tensor_components> A_sum, B_sum;
-      for (unsigned int c = 0; c < n_tensor_components; ++c)
+      // The in-plane components, then (axisymmetric) the hoop ones.
+      const unsigned int  n_stored = n_tensor_components + (axisymmetric ? 1 : 0);
+      std::vector<Vector> A_sum(n_stored), B_sum(n_stored);
+      for (unsigned int c = 0; c < n_stored; ++c)
         {
           A_sum[c].reinit(scalar_owned, scalar_relevant, comm, true);
           B_sum[c].reinit(scalar_owned, scalar_relevant, comm, true);
         }
+      const auto stored_index = [](const unsigned int c) {
+        return c < n_tensor_components ?
+                 SymmetricTensor<2, dim>::unrolled_to_component_indices(c) :
+                 TableIndices<2>(2, 2);
+      };
 
       for (const auto &cell : scalar_dof_handler.active_cell_iterators())
         if (cell->is_locally_owned())
@@ -246,6 +263,7 @@ namespace Spheroid
             scalar_values.reinit(cell);
             flow_values.reinit(same_cell<dim>(cell, flow_dof_handler));
             flow_values[velocity].get_function_gradients(velocity_field, L);
+            flow_values[velocity].get_function_values(velocity_field, v);
             scalars.evaluate(scalar_values, transported);
             cell->get_dof_indices(dof_indices);
             for (unsigned int q = 0; q < n_q; ++q)
@@ -255,21 +273,24 @@ namespace Spheroid
                 // out of a narrow gap) must not leak into the nodes on the
                 // sample's surface.
                 const double H = smoothed_heaviside(-scalars.level_set[q], eps);
-                if (H == 0 || !law.admissible(L[q]))
+                const double hoop_rate =
+                  axisymmetric ?
+                    v[q][0] / flow_values.quadrature_point(q)[0] :
+                    0.;
+                const Tensor<2, 3> L_3d =
+                  embedded_velocity_gradient<dim>(L[q], hoop_rate);
+                if (H == 0 || !law.admissible(L_3d))
                   continue;
-                const ElasticTensors<dim> tensors =
-                  law.updated_tensors({tensor_at<dim>(scalars.maxwell, q),
-                                       tensor_at<dim>(scalars.total, q)},
-                                      L[q]);
+                const ElasticTensors<3> tensors =
+                  law.updated_tensors(scalars.tensors(q), L_3d);
                 for (unsigned int i = 0; i < n_dofs; ++i)
                   {
                     const double w = H * scalar_values.shape_value(i, q) *
                                      scalar_values.JxW(q);
                     weight(dof_indices[i]) += w;
-                    for (unsigned int c = 0; c < n_tensor_components; ++c)
+                    for (unsigned int c = 0; c < n_stored; ++c)
                       {
-                        const auto index = SymmetricTensor<2, dim>::
-                          unrolled_to_component_indices(c);
+                        const auto index = stored_index(c);
                         A_sum[c](dof_indices[i]) += w * tensors.maxwell[index];
                         B_sum[c](dof_indices[i]) += w * tensors.total[index];
                       }
@@ -278,12 +299,11 @@ namespace Spheroid
           }
       weight.compress(VectorOperation::add);
       // Nodes without sample material around them keep the tensors at rest.
-      for (unsigned int c = 0; c < n_tensor_components; ++c)
+      for (unsigned int c = 0; c < n_stored; ++c)
         {
           A_sum[c].compress(VectorOperation::add);
           B_sum[c].compress(VectorOperation::add);
-          const auto index =
-            SymmetricTensor<2, dim>::unrolled_to_component_indices(c);
+          const auto   index    = stored_index(c);
           const double identity = (index[0] == index[1] ? 1. : 0.);
           Vector       A(scalar_owned, comm), B(scalar_owned, comm);
           for (const types::global_dof_index i : scalar_owned)
@@ -296,8 +316,10 @@ namespace Spheroid
           B.compress(VectorOperation::insert);
           scalar_constraints.distribute(A);
           scalar_constraints.distribute(B);
-          updated.maxwell[c] = A;
-          updated.total[c]   = B;
+          (c < n_tensor_components ? updated.maxwell[c] :
+                                     updated.maxwell_hoop) = A;
+          (c < n_tensor_components ? updated.total[c] : updated.total_hoop) =
+            B;
         }
     }
 
@@ -313,7 +335,14 @@ namespace Spheroid
       const hp::QCollection<1>                      rule(QGauss<1>(3));
       NonMatching::DiscreteQuadratureGenerator<dim> generator(
         rule, scalar_dof_handler, level_set);
-      double volume = 0, area = 0;
+      const Geometry::SampleGeometry<dim> &geometry = context.geometry;
+      // Whole cells inside: their measure, or (axisymmetric) the integral of
+      // 2 pi r over them.
+      FEValues<dim> whole_cell(mapping,
+                               scalar_fe,
+                               QGauss<dim>(2),
+                               update_quadrature_points | update_JxW_values);
+      double        volume = 0, area = 0;
       for (const auto &cell : scalar_dof_handler.active_cell_iterators())
         if (cell->is_locally_owned())
           {
@@ -328,7 +357,17 @@ namespace Spheroid
               continue;
             if (!positive)
               {
-                volume += cell->measure();
+                if (!geometry.is_axisymmetric())
+                  volume += cell->measure();
+                else
+                  {
+                    whole_cell.reinit(cell);
+                    for (const unsigned int q :
+                         whole_cell.quadrature_point_indices())
+                      volume += whole_cell.JxW(q) *
+                                geometry.measure_weight(
+                                  whole_cell.quadrature_point(q));
+                  }
                 continue;
               }
             generator.generate(cell);
@@ -338,20 +377,26 @@ namespace Spheroid
                 FEValues<dim> values(mapping,
                                      scalar_fe,
                                      inside,
-                                     update_JxW_values);
+                                     update_quadrature_points |
+                                       update_JxW_values);
                 values.reinit(cell);
                 for (const unsigned int q : values.quadrature_point_indices())
-                  volume += values.JxW(q);
+                  volume += values.JxW(q) *
+                            geometry.measure_weight(values.quadrature_point(q));
               }
             const NonMatching::ImmersedSurfaceQuadrature<dim> &surface =
               generator.get_surface_quadrature();
             if (surface.size() > 0)
               {
                 NonMatching::FEImmersedSurfaceValues<dim> values(
-                  mapping, scalar_fe, surface, update_JxW_values);
+                  mapping,
+                  scalar_fe,
+                  surface,
+                  update_quadrature_points | update_JxW_values);
                 values.reinit(cell);
                 for (const unsigned int q : values.quadrature_point_indices())
-                  area += values.JxW(q);
+                  area += values.JxW(q) *
+                          geometry.measure_weight(values.quadrature_point(q));
               }
           }
       const MPI_Comm comm = context.mpi_communicator;
@@ -434,7 +479,9 @@ namespace Spheroid
       double largest  = std::numeric_limits<double>::lowest();
       for (const types::global_dof_index i : scalar_owned)
         if (f.level_set(i) < 0)
-          for (const auto *tensor : {&f.maxwell, &f.total})
+          for (const auto &[tensor, hoop] :
+               {std::make_pair(&f.maxwell, &f.maxwell_hoop),
+                std::make_pair(&f.total, &f.total_hoop)})
             {
               SymmetricTensor<2, dim> t;
               for (unsigned int c = 0; c < n_tensor_components; ++c)
@@ -443,6 +490,12 @@ namespace Spheroid
               const auto values = eigenvalues(t);
               smallest          = std::min(smallest, values[dim - 1]);
               largest           = std::max(largest, values[0]);
+              // The hoop component is an eigenvalue of its own.
+              if (context.geometry.is_axisymmetric())
+                {
+                  smallest = std::min(smallest, (*hoop)(i));
+                  largest  = std::max(largest, (*hoop)(i));
+                }
             }
       const MPI_Comm comm = context.mpi_communicator;
       return {Utilities::MPI::min(smallest, comm),

@@ -106,9 +106,13 @@ namespace Spheroid
       AssertThrow(radius > 0, ExcMessage("Geometry/Radius must be positive."));
       AssertThrow(shape == Shape::sphere || height > 0,
                   ExcMessage("Geometry/Height must be positive."));
-      AssertThrow(symmetry != Symmetry::axisymmetric,
-                  ExcMessage("Geometry/Symmetry = axisymmetric is not "
-                             "available yet; use full or octant."));
+      AssertThrow(symmetry != Symmetry::axisymmetric || dim == 2,
+                  ExcMessage("Geometry/Symmetry = axisymmetric describes "
+                             "the r-z half-plane and needs Dimension = 2."));
+      AssertThrow(symmetry != Symmetry::axisymmetric || shape != Shape::cube,
+                  ExcMessage("Geometry/Symmetry = axisymmetric needs Shape = "
+                             "sphere or cylinder (disk or rectangle); a cube "
+                             "is not axisymmetric."));
     }
 
 
@@ -178,6 +182,23 @@ namespace Spheroid
         {
           if (is_reduced())
             GridGenerator::quarter_hyper_ball(tria, Point<dim>(), radius);
+          else if (is_axisymmetric())
+            {
+              if constexpr (dim == 2)
+                {
+                  // The half disk r >= 0: the quadrant and its image under a
+                  // quarter turn, so that the cells are those of the
+                  // quadrant mesh (a turn keeps the cells' orientation).
+                  Triangulation<2> upper, lower;
+                  GridGenerator::quarter_hyper_ball(upper, Point<2>(), radius);
+                  GridGenerator::quarter_hyper_ball(lower, Point<2>(), radius);
+                  GridTools::rotate(-0.5 * M_PI, lower);
+                  GridGenerator::merge_triangulations(upper,
+                                                      lower,
+                                                      tria,
+                                                      1e-8 * radius);
+                }
+            }
           else
             GridGenerator::hyper_ball(tria, Point<dim>(), radius);
         }
@@ -210,7 +231,7 @@ namespace Spheroid
           for (unsigned int d = 0; d < dim; ++d)
             {
               const double half = (d == dim - 1 ? half_height : radius);
-              lower[d]          = is_reduced() ? 0 : -half;
+              lower[d]          = has_symmetry_plane(d) ? 0 : -half;
               upper[d]          = half;
             }
           const double              smallest = std::min(radius, half_height);
@@ -237,8 +258,8 @@ namespace Spheroid
           if (face->at_boundary())
             {
               face->set_boundary_id(BoundaryId::free_surface);
-              if (is_reduced())
-                for (unsigned int d = 0; d < dim; ++d)
+              for (unsigned int d = 0; d < dim; ++d)
+                if (has_symmetry_plane(d))
                   if (std::abs(face->center()[d]) < tolerance)
                     face->set_boundary_id(BoundaryId::symmetry_plane(d));
             }
@@ -337,8 +358,8 @@ namespace Spheroid
           // Whole coarse cells: round the extent up to a multiple of them.
           const unsigned int n = std::ceil(half / cell - 1e-9);
           upper[d]             = n * cell;
-          lower[d]             = is_reduced() ? 0 : -upper[d];
-          repetitions[d]       = is_reduced() ? n : 2 * n;
+          lower[d]             = has_symmetry_plane(d) ? 0 : -upper[d];
+          repetitions[d]       = has_symmetry_plane(d) ? n : 2 * n;
         }
       Triangulation<dim> coarse;
       GridGenerator::subdivided_hyper_rectangle(coarse,

@@ -7,6 +7,12 @@
 //   R_p = -int delta_p ((J - 1) + p / kappa) dV,
 // and the consistent tangent of R_u uses the isotropic spatial modulus
 // 2 (mu_eff + pJ) I4 - pJ I (x) I plus the geometric term grad du tau grad dv.
+//
+// The law always sees a 3D deformation gradient.  In 2D its third direction
+// is the out-of-plane one: F_zz = 1 in plane strain; in an axisymmetric
+// scene (x_0 = r) it is the hoop direction with F_thth = r/R, where a test
+// function N e_r has the spatial hoop gradient N/r, and every integral
+// carries the weight 2 pi R of SampleGeometry::measure_weight.
 // See doc/solid-model.md.
 
 #include <deal.II/base/work_stream.h>
@@ -25,6 +31,53 @@ namespace Spheroid
   {
     using namespace dealii;
 
+    namespace
+    {
+      /// The 3D deformation gradient of a 2D or 3D one; @p hoop_stretch is
+      /// F_zz in 2D (1 in plane strain, r/R when axisymmetric).
+      template <int dim>
+      Tensor<2, 3>
+      deformation_3d(const Tensor<2, dim> &F, const double hoop_stretch)
+      {
+        Tensor<2, 3> F_3d;
+        for (unsigned int a = 0; a < dim; ++a)
+          for (unsigned int b = 0; b < dim; ++b)
+            F_3d[a][b] = F[a][b];
+        if (dim == 2)
+          F_3d[2][2] = hoop_stretch;
+        return F_3d;
+      }
+
+      /// F_thth = r/R at quadrature point @p q in an axisymmetric scene, 1
+      /// (F_zz of plane strain) otherwise.
+      template <int dim>
+      double
+      hoop_stretch(const bool                         axisymmetric,
+                   const FEValues<dim>               &fe_values,
+                   const std::vector<Tensor<1, dim>> &displacements,
+                   const unsigned int                 q)
+      {
+        if (!axisymmetric)
+          return 1;
+        const double R = fe_values.quadrature_point(q)[0];
+        return (R + displacements[q][0]) / R;
+      }
+
+      /// The first dim x dim block of a 3D tensor.
+      template <int dim>
+      SymmetricTensor<2, dim>
+      leading_block(const SymmetricTensor<2, 3> &t)
+      {
+        SymmetricTensor<2, dim> block;
+        for (unsigned int a = 0; a < dim; ++a)
+          for (unsigned int b = a; b < dim; ++b)
+            block[a][b] = t[a][b];
+        return block;
+      }
+    } // namespace
+
+
+
     template <int dim>
     struct SolidModel<dim>::ScratchData
     {
@@ -35,13 +88,15 @@ namespace Spheroid
         : fe_values(mapping,
                     fe,
                     quadrature,
-                    update_values | update_gradients | update_JxW_values)
+                    update_values | update_gradients |
+                      update_quadrature_points | update_JxW_values)
         , fe_face_values(mapping,
                          fe,
                          face_quadrature,
                          update_values | update_quadrature_points |
                            update_JxW_values)
         , displacement_gradients(quadrature.size())
+        , displacements(quadrature.size())
         , pressures(quadrature.size())
         , face_displacements(face_quadrature.size())
         , old_face_displacements(face_quadrature.size())
@@ -49,6 +104,7 @@ namespace Spheroid
         , node_dofs(fe.base_element(0).n_dofs_per_cell())
         , node_gradients(node_dofs.size())
         , node_stress_gradients(node_dofs.size())
+        , node_hoop_gradients(node_dofs.size())
         , pressure_values(0)
       {
         for (unsigned int i = 0; i < fe.n_dofs_per_cell(); ++i)
@@ -73,6 +129,7 @@ namespace Spheroid
       FEValues<dim>               fe_values;
       FEFaceValues<dim>           fe_face_values;
       std::vector<Tensor<2, dim>> displacement_gradients;
+      std::vector<Tensor<1, dim>> displacements;
       std::vector<double>         pressures;
       std::vector<Tensor<1, dim>> face_displacements;
       std::vector<Tensor<1, dim>> old_face_displacements;
@@ -86,6 +143,8 @@ namespace Spheroid
       /// node's scalar shape function, tau g_I, and the pressure shape values.
       std::vector<Tensor<1, dim>> node_gradients;
       std::vector<Tensor<1, dim>> node_stress_gradients;
+      /// Axisymmetric: spatial hoop gradient N_I / r of N_I e_r.
+      std::vector<double>         node_hoop_gradients;
       std::vector<double>         pressure_values;
       /// Displacement shape functions that live on the current face.
       std::vector<unsigned int> face_dofs;
@@ -131,37 +190,51 @@ namespace Spheroid
         solution, scratch.displacement_gradients);
       scratch.fe_values[pressure].get_function_values(solution,
                                                       scratch.pressures);
+      const bool axisymmetric = context.geometry.is_axisymmetric();
+      if (axisymmetric)
+        scratch.fe_values[displacement].get_function_values(
+          solution, scratch.displacements);
 
       const std::vector<std::shared_ptr<const QuadraturePointHistory<dim>>>
         point_history = history.get_data(cell);
 
+      const unsigned int n_nodes = scratch.node_dofs.size();
       for (const unsigned int q : scratch.fe_values.quadrature_point_indices())
         {
+          const Point<dim> &X = scratch.fe_values.quadrature_point(q);
+          // Gauss points lie inside the cells, so r > 0 even next to the axis.
+          const double r = axisymmetric ? X[0] + scratch.displacements[q][0] : 1;
+          const double hoop_stretch = axisymmetric ? r / X[0] : 1;
           const Tensor<2, dim> F =
             unit_symmetric_tensor<dim>() + scratch.displacement_gradients[q];
-          const double J = determinant(F);
+          const Tensor<2, 3> F_3d = deformation_3d(F, hoop_stretch);
+          const double       J    = determinant(F_3d);
           if (!(J > 0))
             {
               copy.measures.valid = false;
               return;
             }
-          const Tensor<2, dim>          F_inv = invert(F);
-          const double                  p     = scratch.pressures[q];
-          const double                  pJ    = p * J;
-          const SymmetricTensor<2, dim> tau =
-            law.kirchhoff_stress(F, p, point_history[q]->state);
-          const double mu  = law.tangent_shear_modulus();
-          const double JxW = scratch.fe_values.JxW(q);
+          const Tensor<2, dim> F_inv = invert(F);
+          const double         p     = scratch.pressures[q];
+          const double         pJ    = p * J;
+          const SymmetricTensor<2, 3> tau_3d =
+            law.kirchhoff_stress(F_3d, p, point_history[q]->state);
+          const SymmetricTensor<2, dim> tau = leading_block<dim>(tau_3d);
+          const double                  tau_hoop = tau_3d[2][2];
+          const double                  mu       = law.tangent_shear_modulus();
+          const double                  JxW =
+            scratch.fe_values.JxW(q) * context.geometry.measure_weight(X);
           copy.measures.volume += J * JxW;
 
-          const unsigned int n_nodes = scratch.node_dofs.size();
           for (unsigned int I = 0; I < n_nodes; ++I)
             {
+              const unsigned int i = scratch.node_dofs[I][0];
               scratch.node_gradients[I] =
-                scratch.fe_values.shape_grad(scratch.node_dofs[I][0], q) *
-                F_inv;
+                scratch.fe_values.shape_grad(i, q) * F_inv;
               scratch.node_stress_gradients[I] =
                 tau * scratch.node_gradients[I];
+              scratch.node_hoop_gradients[I] =
+                axisymmetric ? scratch.fe_values.shape_value(i, q) / r : 0;
             }
           for (unsigned int P = 0; P < scratch.pressure_dofs.size(); ++P)
             scratch.pressure_values[P] =
@@ -169,9 +242,13 @@ namespace Spheroid
 
           const double constraint = law.pressure_constraint(J, p);
           for (unsigned int I = 0; I < n_nodes; ++I)
-            for (unsigned int a = 0; a < dim; ++a)
-              copy.cell_rhs(scratch.node_dofs[I][a]) -=
-                scratch.node_stress_gradients[I][a] * JxW;
+            {
+              for (unsigned int a = 0; a < dim; ++a)
+                copy.cell_rhs(scratch.node_dofs[I][a]) -=
+                  scratch.node_stress_gradients[I][a] * JxW;
+              copy.cell_rhs(scratch.node_dofs[I][0]) -=
+                tau_hoop * scratch.node_hoop_gradients[I] * JxW;
+            }
           for (unsigned int P = 0; P < scratch.pressure_dofs.size(); ++P)
             copy.cell_rhs(scratch.pressure_dofs[P]) +=
               scratch.pressure_values[P] * constraint * JxW;
@@ -181,13 +258,19 @@ namespace Spheroid
           // Displacement block, node pair by node pair (K <= I; the rest by
           // symmetry below):
           //   K_IaKb = (mu + pJ) gI_b gK_a - pJ gI_a gK_b
-          //            + delta_ab ((mu + pJ) gI.gK + (tau gI).gK).
+          //            + delta_ab ((mu + pJ) gI.gK + (tau gI).gK),
+          // and with hoop gradients h (a = 0 is r)
+          //          - pJ (delta_b0 gI_a hK + delta_a0 hI gK_b)
+          //          + delta_a0 delta_b0 (2 (mu + pJ) - pJ + tau_thth) hI hK.
           const double mu_pJ = (mu + pJ) * JxW;
           const double pJ_w  = pJ * JxW;
+          const double hoop_hoop =
+            2 * mu_pJ - pJ_w + tau_hoop * JxW;
           for (unsigned int I = 0; I < n_nodes; ++I)
             {
               const Tensor<1, dim> &gI  = scratch.node_gradients[I];
               const Tensor<1, dim> &tgI = scratch.node_stress_gradients[I];
+              const double          hI  = scratch.node_hoop_gradients[I];
               const auto           &dI  = scratch.node_dofs[I];
               for (unsigned int K = 0; K <= I; ++K)
                 {
@@ -199,6 +282,16 @@ namespace Spheroid
                       copy.cell_matrix(dI[a], dK[b]) +=
                         mu_pJ * gI[b] * gK[a] - pJ_w * gI[a] * gK[b] +
                         (a == b ? diagonal : 0.);
+                  if (axisymmetric)
+                    {
+                      const double hK = scratch.node_hoop_gradients[K];
+                      for (unsigned int a = 0; a < dim; ++a)
+                        {
+                          copy.cell_matrix(dI[a], dK[0]) -= pJ_w * gI[a] * hK;
+                          copy.cell_matrix(dI[0], dK[a]) -= pJ_w * hI * gK[a];
+                        }
+                      copy.cell_matrix(dI[0], dK[0]) += hoop_hoop * hI * hK;
+                    }
                 }
               // Displacement-pressure coupling: -J div(delta_u) delta_p.
               for (unsigned int P = 0; P < scratch.pressure_dofs.size(); ++P)
@@ -207,6 +300,8 @@ namespace Spheroid
                   for (unsigned int a = 0; a < dim; ++a)
                     copy.cell_matrix(scratch.pressure_dofs[P], dI[a]) +=
                       coupling * gI[a];
+                  copy.cell_matrix(scratch.pressure_dofs[P], dI[0]) +=
+                    coupling * hI;
                 }
             }
           for (unsigned int P = 0; P < scratch.pressure_dofs.size(); ++P)
@@ -270,7 +365,8 @@ namespace Spheroid
                                           point.anchor :
                                           X + scratch.old_face_displacements[q];
                   }
-                const double JxW = scratch.fe_face_values.JxW(q);
+                const double JxW = scratch.fe_face_values.JxW(q) *
+                                   context.geometry.measure_weight(X);
                 for (const Contact::RigidPlate &plate : plates.plates)
                   {
                     const Contact::ContactResponse<dim> response =
@@ -382,10 +478,15 @@ namespace Spheroid
     SolidModel<dim>::update_history()
     {
       const FEValuesExtractors::Vector displacement(0);
-      FEValues<dim>     fe_values(mapping, fe, quadrature, update_gradients);
+      FEValues<dim>     fe_values(mapping,
+                              fe,
+                              quadrature,
+                              update_values | update_gradients |
+                                update_quadrature_points);
       FEFaceValues<dim> fe_face_values(
         mapping, fe, face_quadrature, update_values | update_quadrature_points);
       std::vector<Tensor<2, dim>> gradients(quadrature.size());
+      std::vector<Tensor<1, dim>> displacements(quadrature.size());
       std::vector<Tensor<1, dim>> face_u(face_quadrature.size());
       std::vector<Tensor<1, dim>> face_u_old(face_quadrature.size());
       const bool                  sticking =
@@ -396,13 +497,16 @@ namespace Spheroid
           {
             fe_values.reinit(cell);
             fe_values[displacement].get_function_gradients(solution, gradients);
+            fe_values[displacement].get_function_values(solution,
+                                                        displacements);
             const auto point_history = history.get_data(cell);
             for (const unsigned int q : fe_values.quadrature_point_indices())
               {
                 const Tensor<2, dim> F =
                   unit_symmetric_tensor<dim>() + gradients[q];
-                point_history[q]->state =
-                  law.updated_state(F, point_history[q]->state);
+                point_history[q]->state = law.updated_state(
+                  deformation_3d(F, hoop_stretch(context.geometry.is_axisymmetric(), fe_values, displacements, q)),
+                  point_history[q]->state);
               }
 
             if (!sticking || !cell->at_boundary())
@@ -449,8 +553,9 @@ namespace Spheroid
                               fe,
                               quadrature,
                               update_values | update_gradients |
-                                update_JxW_values);
+                                update_quadrature_points | update_JxW_values);
       std::vector<Tensor<2, dim>>      gradients(quadrature.size());
+      std::vector<Tensor<1, dim>>      displacements(quadrature.size());
       std::vector<double>              pressures(quadrature.size());
       std::vector<double> von_mises(context.triangulation.n_active_cells(), 0);
 
@@ -460,22 +565,22 @@ namespace Spheroid
             fe_values.reinit(cell);
             fe_values[displacement].get_function_gradients(solution, gradients);
             fe_values[pressure].get_function_values(solution, pressures);
+            fe_values[displacement].get_function_values(solution,
+                                                        displacements);
             const auto point_history = history.get_data(cell);
             double     integral = 0, measure = 0;
             for (const unsigned int q : fe_values.quadrature_point_indices())
               {
-                const Tensor<2, dim> F =
-                  unit_symmetric_tensor<dim>() + gradients[q];
-                const double J = determinant(F);
-                // Cauchy stress, embedded in 3D: in plane strain the
-                // out-of-plane stress is -p (B_zz = A_zz = 1).
-                const SymmetricTensor<2, dim> sigma =
+                const Tensor<2, 3> F = deformation_3d(
+                  Tensor<2, dim>(unit_symmetric_tensor<dim>() + gradients[q]),
+                  hoop_stretch(context.geometry.is_axisymmetric(), fe_values, displacements, q));
+                const SymmetricTensor<2, 3> sigma =
                   law.kirchhoff_stress(F,
                                        pressures[q],
                                        point_history[q]->state) /
-                  J;
-                integral += von_mises_stress<dim>(sigma, -pressures[q]) *
-                            fe_values.JxW(q);
+                  determinant(F);
+                // The 3D stress is complete: no out-of-plane stress to add.
+                integral += von_mises_stress<3>(sigma, 0) * fe_values.JxW(q);
                 measure += fe_values.JxW(q);
               }
             von_mises[cell->active_cell_index()] = integral / measure;

@@ -117,9 +117,11 @@ namespace Spheroid
       , direct_solver(parameters.direct_solver, "Solid solver/Direct solver")
     {
       const double R = context.geometry.radius;
-      // Forces are per unit depth in 2D.
-      force_scale =
-        context.material.instantaneous_shear_modulus() * std::pow(R, dim - 1);
+      // Forces are per unit depth in planar 2D.
+      force_scale = context.material.instantaneous_shear_modulus() *
+                    std::pow(R, context.geometry.force_is_per_unit_depth() ?
+                                  1 :
+                                  2);
       pressure_residual_scale =
         context.material.instantaneous_shear_modulus() / R;
     }
@@ -222,20 +224,18 @@ namespace Spheroid
           constraints.add_line(dof);
       };
 
-      if (context.geometry.is_reduced())
-        {
-          // Symmetry plane x_d = 0: no normal displacement.
-          for (unsigned int d = 0; d < dim; ++d)
-            {
-              const ComponentMask mask =
-                fe.component_mask(FEValuesExtractors::Scalar(d));
-              const auto dofs = DoFTools::extract_boundary_dofs(
-                dof_handler, mask, {Geometry::BoundaryId::symmetry_plane(d)});
-              for (const auto dof : dofs)
-                constrain_component(dof);
-            }
-        }
-      else
+      // Symmetry plane x_d = 0 (and the axis r = 0): no normal displacement.
+      for (unsigned int d = 0; d < dim; ++d)
+        if (context.geometry.has_symmetry_plane(d))
+          {
+            const ComponentMask mask =
+              fe.component_mask(FEValuesExtractors::Scalar(d));
+            const auto dofs = DoFTools::extract_boundary_dofs(
+              dof_handler, mask, {Geometry::BoundaryId::symmetry_plane(d)});
+            for (const auto dof : dofs)
+              constrain_component(dof);
+          }
+      if (!context.geometry.is_reduced())
         {
           // The whole sample floats between frictionless plates: remove the
           // rigid motions by constraints that the symmetric solution
@@ -273,7 +273,7 @@ namespace Spheroid
             }
           AssertThrow(Utilities::MPI::sum(n_rigid, context.mpi_communicator) >
                         0,
-                      ExcMessage("Geometry/Symmetry = full: the mesh has no "
+                      ExcMessage("Geometry/Symmetry = " + std::string(context.geometry.is_axisymmetric() ? "axisymmetric" : "full") + ": the mesh has no "
                                  "node at the sample centre to hold it in "
                                  "place; increase Global refinement or use "
                                  "Symmetry = octant."));
@@ -401,7 +401,9 @@ namespace Spheroid
       const double tolerance =
         std::max(parameters.relative_tolerance * initial_residual,
                  parameters.absolute_tolerance * force_scale);
-      history_line << (dim == 3 ? "|R|/(G0 R^2) = " : "|R|/(G0 R) = ")
+      history_line << (context.geometry.force_is_per_unit_depth() ?
+                         "|R|/(G0 R) = " :
+                         "|R|/(G0 R^2) = ")
                    << residual / force_scale << ", then relative:";
 
       // Converged: the residual is small, or it has reached its round-off

@@ -58,6 +58,30 @@ namespace Testing
     return difference / scale;
   }
 
+  /// Values of the curve (@p times, @p values) at @p at, linearly
+  /// interpolated (two runs' rows differ where one cut a step).
+  inline std::vector<double>
+  interpolate(const std::vector<double> &times,
+              const std::vector<double> &values,
+              const std::vector<double> &at)
+  {
+    std::vector<double> result;
+    for (const double t : at)
+      {
+        const auto upper = std::lower_bound(times.begin(), times.end(), t);
+        if (upper == times.begin() || upper == times.end())
+          {
+            result.push_back(upper == times.end() ? values.back() :
+                                                    values.front());
+            continue;
+          }
+        const unsigned int i = upper - times.begin();
+        const double       w = (t - times[i - 1]) / (times[i] - times[i - 1]);
+        result.push_back((1 - w) * values[i - 1] + w * values[i]);
+      }
+    return result;
+  }
+
   /// Prints "<what> below <bound>: yes|no" to deallog, and the value to the
   /// screen (not compared), so a failure shows by how much.
   inline void
@@ -110,7 +134,7 @@ namespace Testing
     const double peak =
       *std::max_element(exact_force.begin(), exact_force.end());
     // On the screen (not compared): the two curves every 12 s.
-    for (unsigned int i = 0; i < times.size(); i += 24)
+    for (unsigned int i = 0; i < times.size(); i += (std::getenv("SPHEROID_ALL_ROWS") ? 1 : 24))
       std::cout << "  t = " << times[i] << ": force "
                 << statistics.column("force")[i] << " exact " << exact_force[i]
                 << ", height " << statistics.column("height")[i] << " exact "

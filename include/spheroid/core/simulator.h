@@ -11,6 +11,8 @@
 #include <spheroid/core/physics_model.h>
 #include <spheroid/core/run_parameters.h>
 #include <spheroid/geometry/sample_geometry.h>
+
+#include <string>
 #include <spheroid/io/field_output.h>
 #include <spheroid/io/statistics_table.h>
 #include <spheroid/loading/loading_schedule.h>
@@ -28,6 +30,8 @@ namespace Spheroid
     double       final_height         = 0;     ///< [m]
     double       final_time           = 0;     ///< [s]
     unsigned int n_steps              = 0;
+    /// " uN/m" for forces per unit depth (planar 2D), " uN" otherwise.
+    std::string force_unit = " uN";
   };
 
   /**

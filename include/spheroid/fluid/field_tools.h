@@ -6,6 +6,8 @@
 #include <deal.II/dofs/dof_handler.h>
 #include <deal.II/fe/fe_values.h>
 
+#include <spheroid/fluid/fluid_law.h>
+
 #include <array>
 #include <cmath>
 #include <vector>
@@ -65,15 +67,70 @@ namespace Spheroid
         &cell->get_triangulation(), cell->level(), cell->index(), &other);
     }
 
-    /// Level set and tensor components at the quadrature points of a cell.
+    /// The 3D tensor whose first dim x dim block has the components
+    /// @p in_plane (deal.II's unrolled order) and whose [2][2] entry in 2D is
+    /// @p out_of_plane (1 in planar flow, the hoop component when
+    /// axisymmetric).
+    template <int dim>
+    dealii::SymmetricTensor<2, 3>
+    embedded_tensor(const dealii::SymmetricTensor<2, dim> &in_plane,
+                    const double                           out_of_plane)
+    {
+      dealii::SymmetricTensor<2, 3> t;
+      for (unsigned int a = 0; a < dim; ++a)
+        for (unsigned int b = a; b < dim; ++b)
+          t[a][b] = in_plane[a][b];
+      if (dim == 2)
+        t[2][2] = out_of_plane;
+      return t;
+    }
+
+    /// The first dim x dim block of a 3D tensor.
+    template <int dim, class Tensor3>
+    dealii::SymmetricTensor<2, dim>
+    leading_block(const Tensor3 &t)
+    {
+      dealii::SymmetricTensor<2, dim> block;
+      for (unsigned int a = 0; a < dim; ++a)
+        for (unsigned int b = a; b < dim; ++b)
+          block[a][b] = t[a][b];
+      return block;
+    }
+
+    /// The 3D velocity gradient of a dim-dimensional one; in 2D its [2][2]
+    /// entry is @p hoop_rate (v_r / r when axisymmetric, 0 in planar flow).
+    template <int dim>
+    dealii::Tensor<2, 3>
+    embedded_velocity_gradient(const dealii::Tensor<2, dim> &L,
+                               const double                  hoop_rate)
+    {
+      dealii::Tensor<2, 3> L_3d;
+      for (unsigned int a = 0; a < dim; ++a)
+        for (unsigned int b = 0; b < dim; ++b)
+          L_3d[a][b] = L[a][b];
+      if (dim == 2)
+        L_3d[2][2] = hoop_rate;
+      return L_3d;
+    }
+
+    /**
+     * Level set and tensor components at the quadrature points of a cell.
+     * The tensors come out three-dimensional: in 2D their third direction is
+     * the out-of-plane one (components 1 in planar flow, where nothing
+     * stretches it) or, in an axisymmetric scene, the hoop direction, whose
+     * components the fields carry separately.
+     */
     template <int dim>
     struct ScalarValuesAtPoints
     {
       static constexpr unsigned int n_components =
         dealii::SymmetricTensor<2, dim>::n_independent_components;
 
-      explicit ScalarValuesAtPoints(const unsigned int n_points)
-        : level_set(n_points)
+      ScalarValuesAtPoints(const unsigned int n_points, const bool with_hoop)
+        : with_hoop(with_hoop)
+        , level_set(n_points)
+        , maxwell_hoop(n_points, 1.)
+        , total_hoop(n_points, 1.)
       {
         for (unsigned int c = 0; c < n_components; ++c)
           {
@@ -82,8 +139,9 @@ namespace Spheroid
           }
       }
 
-      /// Fills the values from @p fields (anything with level_set, maxwell[c]
-      /// and total[c]) with @p values reinitialised on the cell.
+      /// Fills the values from @p fields (anything with level_set,
+      /// maxwell[c], total[c], maxwell_hoop and total_hoop) with @p values
+      /// reinitialised on the cell.
       template <class Fields>
       void
       evaluate(const dealii::FEValues<dim> &values, const Fields &fields)
@@ -94,11 +152,28 @@ namespace Spheroid
             values.get_function_values(fields.maxwell[c], maxwell[c]);
             values.get_function_values(fields.total[c], total[c]);
           }
+        if (with_hoop)
+          {
+            values.get_function_values(fields.maxwell_hoop, maxwell_hoop);
+            values.get_function_values(fields.total_hoop, total_hoop);
+          }
       }
 
+      /// A1 and B at point @p q, in 3D.
+      ElasticTensors<3>
+      tensors(const unsigned int q) const
+      {
+        return {embedded_tensor<dim>(tensor_at<dim>(maxwell, q),
+                                     maxwell_hoop[q]),
+                embedded_tensor<dim>(tensor_at<dim>(total, q), total_hoop[q])};
+      }
+
+      bool                                          with_hoop;
       std::vector<double>                           level_set;
       std::array<std::vector<double>, n_components> maxwell;
       std::array<std::vector<double>, n_components> total;
+      std::vector<double>                           maxwell_hoop;
+      std::vector<double>                           total_hoop;
     };
   } // namespace Fluid
 } // namespace Spheroid

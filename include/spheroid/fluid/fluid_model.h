@@ -100,11 +100,17 @@ namespace Spheroid
         dealii::SymmetricTensor<2, dim>::n_independent_components;
 
       /// phi and the tensor components on the Q1 space.
+      /// The transported fields.  In an axisymmetric scene the tensors'
+      /// hoop components A1_thth and B_thth are fields of their own (the
+      /// in-plane ones are the components of a 2D tensor); otherwise the hoop
+      /// vectors stay empty.
       struct ScalarFields
       {
         Vector                                  level_set;
         std::array<Vector, n_tensor_components> maxwell; ///< A1
         std::array<Vector, n_tensor_components> total;   ///< B
+        Vector                                  maxwell_hoop;
+        Vector                                  total_hoop;
       };
 
       // Set-up and the step (fluid_model.cc)
@@ -160,7 +166,9 @@ namespace Spheroid
 
       SimulationContext<dim> context;
       FluidSolverParameters  parameters;
-      FluidLaw<dim>          law;
+      /// Works on 3D tensors: in 2D the third direction is the out-of-plane
+      /// one (planar flow) or the hoop direction (axisymmetric).
+      FluidLaw<3>            law;
 
       dealii::MappingQ1<dim>  mapping;
       dealii::FESystem<dim>   flow_fe;

@@ -6,6 +6,7 @@
 
 #include <spheroid/contact/plate_contact.h>
 
+#include <cmath>
 #include <string>
 
 namespace Spheroid
@@ -101,10 +102,44 @@ namespace Spheroid
       double
       height_from_extent(const double lowest, const double highest) const;
 
+      /// True if only the half x_(dim-1) >= 0 is computed (octant symmetry),
+      /// so the lower plate is the mirror image of the upper one.
       bool
       is_reduced() const
       {
         return symmetry == Symmetry::octant;
+      }
+
+      /// Whether the computed part ends at the plane x_d = 0 (octant: every
+      /// direction; axisymmetric: the axis r = x_0 = 0).
+      bool
+      has_symmetry_plane(const unsigned int direction) const
+      {
+        return symmetry == Symmetry::octant ||
+               (symmetry == Symmetry::axisymmetric && direction == 0);
+      }
+
+      /// Planar 2D scenes give forces per unit depth [N/m]; axisymmetric and
+      /// 3D ones forces [N].
+      bool
+      force_is_per_unit_depth() const
+      {
+        return dim == 2 && !is_axisymmetric();
+      }
+
+      bool
+      is_axisymmetric() const
+      {
+        return symmetry == Symmetry::axisymmetric;
+      }
+
+      /// Factor from the mesh's measure at reference point @p x to the
+      /// sample's: 2 pi r for an axisymmetric scene (r = x_0), 1 otherwise.
+      /// Every volume, surface and force integral carries it.
+      double
+      measure_weight(const dealii::Point<dim> &x) const
+      {
+        return is_axisymmetric() ? 2 * M_PI * x[0] : 1.;
       }
 
       Shape        shape                     = Shape::sphere;

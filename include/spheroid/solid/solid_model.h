@@ -50,11 +50,13 @@ namespace Spheroid
       bool               has_anchor = false;
     };
 
-    /// History of one quadrature point; CellDataStorage needs a class.
+    /// History of one quadrature point; CellDataStorage needs a class.  The
+    /// state is three-dimensional in every scene: plane strain has F_zz = 1,
+    /// an axisymmetric scene the hoop stretch r/R as F_thth.
     template <int dim>
     struct QuadraturePointHistory
     {
-      ViscoelasticState<dim> state;
+      ViscoelasticState<3> state;
     };
 
     /// Contact and volume measures of the state last assembled.
@@ -139,7 +141,7 @@ namespace Spheroid
 
       SimulationContext<dim> context;
       SolidSolverParameters  parameters;
-      ViscoelasticLaw<dim>   law;
+      ViscoelasticLaw<3>     law; ///< on the 3D deformation gradient
 
       dealii::FESystem<dim>   fe;
       dealii::DoFHandler<dim> dof_handler;

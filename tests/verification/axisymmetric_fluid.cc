@@ -1,0 +1,48 @@
+// Checks the axisymmetric fluid (Geometry/Symmetry = axisymmetric: hoop
+// rate v_r/r in D, div v and the tensors' update, weight 2 pi r): a cylinder
+// between frictionless plates against the exact homogeneous solution of the
+// fluid law (uniaxial compression of the 3D law), through the compression.
+
+#include "verification_tools.h"
+
+#include <fstream>
+
+using namespace dealii;
+
+int
+main(int argc, char **argv)
+{
+  Utilities::MPI::MPI_InitFinalize mpi(argc, argv, 1);
+  std::ofstream                    logfile("output");
+  deallog.attach(logfile);
+  deallog.depth_console(0);
+
+  const double R = 100e-6;
+  deallog << "axisymmetric fluid cylinder, compression" << std::endl;
+  Testing::check_homogeneous_run(R"(
+      set Model = fluid
+      set Dimension = 2
+      set Output directory = cylinder
+      subsection Geometry
+        set Shape = cylinder
+        set Radius = 100e-6
+        set Height = 200e-6
+        set Symmetry = axisymmetric
+        set Global refinement = 2
+        set Box width = 2
+      end
+      subsection Fluid solver
+        set Ambient viscosity = 10
+      end
+      subsection Loading
+        set End time = 12
+      end
+      subsection Output
+        set Write fields = false
+      end
+    )",
+                                 false,
+                                 numbers::PI * R * R,
+                                 2e-2,
+                                 2e-2);
+}
