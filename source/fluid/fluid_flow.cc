@@ -15,7 +15,8 @@
 // plate, v_p its velocity (with sticking all components of v - v_p).  The
 // third is the solid's unilateral penalty on the sample's surface Gamma (the
 // zero level set): g = d + dt v.n, d the depth of the surface point beyond
-// the plate's face at t_n+1; the plates push, never pull.
+// the plate's face at t_n+1; the plates push, never pull.  The force on the
+// upper plate is the reaction of both plate terms.
 //
 // The law works on 3D tensors.  In an axisymmetric scene (x_0 = r) the third
 // direction is the hoop one: a velocity N e_r has the hoop rate N/r, which
@@ -72,9 +73,9 @@ namespace Spheroid
       dealii::Vector<double>               cell_rhs(n_dofs);
       std::vector<types::global_dof_index> dof_indices(n_dofs);
       const bool axisymmetric = context.geometry.is_axisymmetric();
-      ScalarValuesAtPoints<dim>            scalars(n_q, axisymmetric);
-      const std::vector<double>           &level_set = scalars.level_set;
-      std::vector<Tensor<1, dim>>          v_now(n_q), v_before(n_q);
+      ScalarValuesAtPoints<dim>   scalars(n_q, axisymmetric);
+      const std::vector<double>  &level_set = scalars.level_set;
+      std::vector<Tensor<1, dim>> v_now(n_q), v_before(n_q);
       // The velocity shape functions of node I are N_I e_a, with local
       // indices node_dofs[I][a]: the kernel works on node pairs.
       const unsigned int n_nodes = flow_fe.base_element(0).n_dofs_per_cell();
@@ -122,9 +123,9 @@ namespace Spheroid
             cell_rhs    = 0;
             for (unsigned int q = 0; q < n_q; ++q)
               {
-                const Point<dim> &x   = flow_values.quadrature_point(q);
-                const double      JxW = flow_values.JxW(q) *
-                                   context.geometry.measure_weight(x);
+                const Point<dim> &x = flow_values.quadrature_point(q);
+                const double      JxW =
+                  flow_values.JxW(q) * context.geometry.measure_weight(x);
                 const double H = smoothed_heaviside(-level_set[q], eps);
                 const double ambient =
                   1 - smoothed_heaviside(2 * eps - level_set[q], eps);
@@ -176,7 +177,7 @@ namespace Spheroid
                     P += P_plate;
                     P_vp += P_plate * v_plate;
                     if (plate.side == plates.upper.side)
-                      measures.force +=
+                      measures.ambient_force +=
                         (P_plate * (v_now[q] - v_plate)) * n * JxW;
                   }
 
@@ -252,6 +253,8 @@ namespace Spheroid
 
       const MPI_Comm comm = context.mpi_communicator;
       measures.force      = Utilities::MPI::sum(measures.force, comm);
+      measures.ambient_force =
+        Utilities::MPI::sum(measures.ambient_force, comm);
       measures.active_points =
         Utilities::MPI::sum(measures.active_points, comm);
       measures.switched_points =
@@ -316,7 +319,7 @@ namespace Spheroid
 
       for (const unsigned int q : surface_values.quadrature_point_indices())
         {
-          const Point<dim> &x   = surface_values.quadrature_point(q);
+          const Point<dim> &x = surface_values.quadrature_point(q);
           const double      JxW =
             surface_values.JxW(q) * context.geometry.measure_weight(x);
           for (const Contact::RigidPlate &plate : plates.plates)
@@ -364,24 +367,24 @@ namespace Spheroid
     std::vector<double>
     FluidModel<dim>::cell_von_mises_stress() const
     {
-      const FEValuesExtractors::Vector     velocity(0);
-      const FEValuesExtractors::Scalar     pressure(dim);
-      FEValues<dim>                        flow_values(mapping,
+      const FEValuesExtractors::Vector velocity(0);
+      const FEValuesExtractors::Scalar pressure(dim);
+      FEValues<dim>                    flow_values(mapping,
                                 flow_fe,
                                 quadrature,
                                 update_values | update_gradients |
                                   update_quadrature_points | update_JxW_values);
-      FEValues<dim>                        scalar_values(mapping,
+      FEValues<dim>                    scalar_values(mapping,
                                   scalar_fe,
                                   quadrature,
                                   update_values);
-      const unsigned int                   n_q = quadrature.size();
-      std::vector<double>                  pressures(n_q);
-      std::vector<Tensor<2, dim>>          gradients(n_q);
-      std::vector<Tensor<1, dim>>          velocities(n_q);
-      const bool                axisymmetric = context.geometry.is_axisymmetric();
+      const unsigned int               n_q = quadrature.size();
+      std::vector<double>              pressures(n_q);
+      std::vector<Tensor<2, dim>>      gradients(n_q);
+      std::vector<Tensor<1, dim>>      velocities(n_q);
+      const bool axisymmetric = context.geometry.is_axisymmetric();
       ScalarValuesAtPoints<dim> scalars(n_q, axisymmetric);
-      const double                         eps = smoothing_width();
+      const double              eps = smoothing_width();
       std::vector<double> von_mises(context.triangulation.n_active_cells(), 0);
 
       for (const auto &cell : flow_dof_handler.active_cell_iterators())
@@ -410,10 +413,11 @@ namespace Spheroid
                 const SymmetricTensor<2, 3> tau =
                   H * law.extra_stress(D, scalars.tensors(q)) +
                   (1 - H) * 2 * parameters.ambient_viscosity * D;
-                integral += von_mises_stress<3>(tau - pressures[q] *
-                                                        unit_symmetric_tensor<3>(),
-                                                0) *
-                            flow_values.JxW(q);
+                integral +=
+                  von_mises_stress<3>(tau - pressures[q] *
+                                              unit_symmetric_tensor<3>(),
+                                      0) *
+                  flow_values.JxW(q);
                 measure += flow_values.JxW(q);
               }
             von_mises[cell->active_cell_index()] = integral / measure;

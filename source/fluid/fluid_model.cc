@@ -14,6 +14,7 @@
 
 #include <cmath>
 #include <limits>
+#include <map>
 
 namespace Spheroid
 {
@@ -120,6 +121,15 @@ namespace Spheroid
           h = std::min(h, cell->diameter() / std::sqrt(1. * dim));
       minimal_cell_size = Utilities::MPI::min(h, context.mpi_communicator);
 
+      std::map<types::global_dof_index, Point<dim>> support_points;
+      DoFTools::map_dofs_to_support_points(mapping,
+                                           scalar_dof_handler,
+                                           support_points);
+      scalar_dof_heights.clear();
+      for (const auto &[dof, x] : support_points)
+        if (scalar_owned.is_element(dof))
+          scalar_dof_heights.emplace_back(dof, x[dim - 1]);
+
       law.set_time_step(context.run.time_step);
       initialise_fields();
       initial_volume = sample_volume_and_area(fields.level_set).first;
@@ -133,8 +143,7 @@ namespace Spheroid
                     << n_scalar << " DoFs per scalar field (Q1: level set and "
                     << 2 * (n_tensor_components +
                             (context.geometry.is_axisymmetric() ? 1 : 0))
-                    << " tensor components)"
-                    << std::endl;
+                    << " tensor components)" << std::endl;
     }
 
 
@@ -265,8 +274,8 @@ namespace Spheroid
       owned               = 1.;
       fields.maxwell_hoop = owned;
       fields.total_hoop   = owned;
-      flow_solution     = 0;
-      old_flow_solution = 0;
+      flow_solution       = 0;
+      old_flow_solution   = 0;
     }
 
 
@@ -331,6 +340,7 @@ namespace Spheroid
       transport(fields, transported, flow_solution);
       new_fields.level_set = transported.level_set;
       update_tensors(flow_solution, new_fields);
+      keep_out_of_plates(new_fields.level_set);
       restore_volume(new_fields.level_set);
 
       const auto [lowest, highest] = tensor_eigenvalue_range(new_fields);
@@ -376,7 +386,17 @@ namespace Spheroid
       const double volume = sample_volume_and_area(fields.level_set).first;
       statistics.add_value("height",
                            geometry.height_from_extent(lowest, highest));
-      statistics.add_value("force", geometry.force_factor() * measures.force);
+      // The plate acts on the sample's surface and on the ambient medium in
+      // its region; force is the sum (the ambient part alone dropped, the
+      // force on cells of R/32 came out 13 % high: the ambient forcing next
+      // to the sample carries part of the load), ambient_force the part of
+      // the ambient medium (small and negative, a suction, once the plate
+      // leaves the sample).
+      statistics.add_value("force",
+                           geometry.force_factor() *
+                             (measures.force + measures.ambient_force));
+      statistics.add_value("ambient_force",
+                           geometry.force_factor() * measures.ambient_force);
       statistics.add_value("volume", geometry.volume_factor() * volume);
       statistics.add_value("volume_change", volume / initial_volume - 1);
       const auto [smallest, largest] = tensor_eigenvalue_range(fields);

@@ -235,16 +235,17 @@ namespace Spheroid
       std::vector<types::global_dof_index> dof_indices(n_dofs);
       std::vector<Tensor<2, dim>>          L(n_q);
       std::vector<Tensor<1, dim>>          v(n_q);
-      const bool                axisymmetric = context.geometry.is_axisymmetric();
+      const bool axisymmetric = context.geometry.is_axisymmetric();
       ScalarValuesAtPoints<dim> scalars(n_q, axisymmetric);
-      const double                         eps = smoothing_width();
+      const double              eps = smoothing_width();
 
       // Sums over the cells around each node, writable on ghost nodes too.
       const MPI_Comm comm = context.mpi_communicator;
       Vector         weight;
       weight.reinit(scalar_owned, scalar_relevant, comm, true);
       // The in-plane components, then (axisymmetric) the hoop ones.
-      const unsigned int  n_stored = n_tensor_components + (axisymmetric ? 1 : 0);
+      const unsigned int n_stored =
+        n_tensor_components + (axisymmetric ? 1 : 0);
       std::vector<Vector> A_sum(n_stored), B_sum(n_stored);
       for (unsigned int c = 0; c < n_stored; ++c)
         {
@@ -274,9 +275,8 @@ namespace Spheroid
                 // sample's surface.
                 const double H = smoothed_heaviside(-scalars.level_set[q], eps);
                 const double hoop_rate =
-                  axisymmetric ?
-                    v[q][0] / flow_values.quadrature_point(q)[0] :
-                    0.;
+                  axisymmetric ? v[q][0] / flow_values.quadrature_point(q)[0] :
+                                 0.;
                 const Tensor<2, 3> L_3d =
                   embedded_velocity_gradient<dim>(L[q], hoop_rate);
                 if (H == 0 || !law.admissible(L_3d))
@@ -317,9 +317,8 @@ namespace Spheroid
           scalar_constraints.distribute(A);
           scalar_constraints.distribute(B);
           (c < n_tensor_components ? updated.maxwell[c] :
-                                     updated.maxwell_hoop) = A;
-          (c < n_tensor_components ? updated.total[c] : updated.total_hoop) =
-            B;
+                                     updated.maxwell_hoop)                  = A;
+          (c < n_tensor_components ? updated.total[c] : updated.total_hoop) = B;
         }
     }
 
@@ -364,9 +363,9 @@ namespace Spheroid
                     whole_cell.reinit(cell);
                     for (const unsigned int q :
                          whole_cell.quadrature_point_indices())
-                      volume += whole_cell.JxW(q) *
-                                geometry.measure_weight(
-                                  whole_cell.quadrature_point(q));
+                      volume +=
+                        whole_cell.JxW(q) *
+                        geometry.measure_weight(whole_cell.quadrature_point(q));
                   }
                 continue;
               }
@@ -414,9 +413,12 @@ namespace Spheroid
       // Newton on a constant shift s of phi: dV/ds = -(surface area).  (A
       // shift that spares the surface under the plates was tried and made
       // the hold force worse; see doc/fluid-model.md.)
+      // The shifted surface must stay out of the plates too; the surface
+      // held at a plate does not move with s, so Newton with the whole area
+      // as derivative converges linearly there: a few more iterations.
       Vector owned(scalar_owned, context.mpi_communicator);
       owned = level_set;
-      for (unsigned int iteration = 0; iteration < 4; ++iteration)
+      for (unsigned int iteration = 0; iteration < 8; ++iteration)
         {
           const auto [volume, area] = sample_volume_and_area(level_set);
           const double excess       = volume - initial_volume;
@@ -424,7 +426,48 @@ namespace Spheroid
             break;
           owned.add(excess / area);
           level_set = owned;
+          keep_out_of_plates(level_set);
+          owned = level_set;
         }
+    }
+
+
+
+    template <int dim>
+    void
+    FluidModel<dim>::keep_out_of_plates(Vector &level_set) const
+    {
+      // A plate is a rigid obstacle: no sample at the vertices beyond its
+      // face (d_p = side (z - z_plate) > 0), where phi becomes at least
+      // d_p.  Without this the transported surface can slip through a plate
+      // by more than a cell, spread there along it, and the penalty turns
+      // the slip into force spikes (the paper scene's hold had them).
+      // Vertices before the face are left alone: raising phi there as well
+      // (the intersection max(phi, d_p) everywhere) shaves the sample's
+      // contact face by a fraction of a cell each step, which the volume
+      // correction puts back at the free surface as material at rest, and
+      // the force fell 8 % short in 12 s of compression.  The 1e-3 cells
+      // keep phi off zero at vertices on the plate's face (the cut-cell
+      // quadrature needs a sign).
+      if (plates.plates.empty())
+        return;
+      const double offset = 1e-3 * minimal_cell_size;
+      Vector       owned(scalar_owned, context.mpi_communicator);
+      owned = level_set;
+      for (const auto &[dof, z] : scalar_dof_heights)
+        {
+          double phi = owned(dof);
+          for (const Contact::RigidPlate &plate : plates.plates)
+            {
+              const double beyond = plate.side * (z - plate.position);
+              if (beyond > 0)
+                phi = std::max(phi, beyond + offset);
+            }
+          owned(dof) = phi;
+        }
+      owned.compress(VectorOperation::insert);
+      scalar_constraints.distribute(owned);
+      level_set = owned;
     }
 
 

@@ -144,8 +144,8 @@ namespace Spheroid
       std::vector<Tensor<1, dim>> node_gradients;
       std::vector<Tensor<1, dim>> node_stress_gradients;
       /// Axisymmetric: spatial hoop gradient N_I / r of N_I e_r.
-      std::vector<double>         node_hoop_gradients;
-      std::vector<double>         pressure_values;
+      std::vector<double> node_hoop_gradients;
+      std::vector<double> pressure_values;
       /// Displacement shape functions that live on the current face.
       std::vector<unsigned int> face_dofs;
     };
@@ -203,8 +203,9 @@ namespace Spheroid
         {
           const Point<dim> &X = scratch.fe_values.quadrature_point(q);
           // Gauss points lie inside the cells, so r > 0 even next to the axis.
-          const double r = axisymmetric ? X[0] + scratch.displacements[q][0] : 1;
-          const double hoop_stretch = axisymmetric ? r / X[0] : 1;
+          const double r =
+            axisymmetric ? X[0] + scratch.displacements[q][0] : 1;
+          const double         hoop_stretch = axisymmetric ? r / X[0] : 1;
           const Tensor<2, dim> F =
             unit_symmetric_tensor<dim>() + scratch.displacement_gradients[q];
           const Tensor<2, 3> F_3d = deformation_3d(F, hoop_stretch);
@@ -214,12 +215,12 @@ namespace Spheroid
               copy.measures.valid = false;
               return;
             }
-          const Tensor<2, dim> F_inv = invert(F);
-          const double         p     = scratch.pressures[q];
-          const double         pJ    = p * J;
+          const Tensor<2, dim>        F_inv = invert(F);
+          const double                p     = scratch.pressures[q];
+          const double                pJ    = p * J;
           const SymmetricTensor<2, 3> tau_3d =
             law.kirchhoff_stress(F_3d, p, point_history[q]->state);
-          const SymmetricTensor<2, dim> tau = leading_block<dim>(tau_3d);
+          const SymmetricTensor<2, dim> tau      = leading_block<dim>(tau_3d);
           const double                  tau_hoop = tau_3d[2][2];
           const double                  mu       = law.tangent_shear_modulus();
           const double                  JxW =
@@ -262,10 +263,9 @@ namespace Spheroid
           // and with hoop gradients h (a = 0 is r)
           //          - pJ (delta_b0 gI_a hK + delta_a0 hI gK_b)
           //          + delta_a0 delta_b0 (2 (mu + pJ) - pJ + tau_thth) hI hK.
-          const double mu_pJ = (mu + pJ) * JxW;
-          const double pJ_w  = pJ * JxW;
-          const double hoop_hoop =
-            2 * mu_pJ - pJ_w + tau_hoop * JxW;
+          const double mu_pJ     = (mu + pJ) * JxW;
+          const double pJ_w      = pJ * JxW;
+          const double hoop_hoop = 2 * mu_pJ - pJ_w + tau_hoop * JxW;
           for (unsigned int I = 0; I < n_nodes; ++I)
             {
               const Tensor<1, dim> &gI  = scratch.node_gradients[I];
@@ -478,12 +478,12 @@ namespace Spheroid
     SolidModel<dim>::update_history()
     {
       const FEValuesExtractors::Vector displacement(0);
-      FEValues<dim>     fe_values(mapping,
+      FEValues<dim>                    fe_values(mapping,
                               fe,
                               quadrature,
                               update_values | update_gradients |
                                 update_quadrature_points);
-      FEFaceValues<dim> fe_face_values(
+      FEFaceValues<dim>                fe_face_values(
         mapping, fe, face_quadrature, update_values | update_quadrature_points);
       std::vector<Tensor<2, dim>> gradients(quadrature.size());
       std::vector<Tensor<1, dim>> displacements(quadrature.size());
@@ -505,7 +505,12 @@ namespace Spheroid
                 const Tensor<2, dim> F =
                   unit_symmetric_tensor<dim>() + gradients[q];
                 point_history[q]->state = law.updated_state(
-                  deformation_3d(F, hoop_stretch(context.geometry.is_axisymmetric(), fe_values, displacements, q)),
+                  deformation_3d(
+                    F,
+                    hoop_stretch(context.geometry.is_axisymmetric(),
+                                 fe_values,
+                                 displacements,
+                                 q)),
                   point_history[q]->state);
               }
 
@@ -573,7 +578,10 @@ namespace Spheroid
               {
                 const Tensor<2, 3> F = deformation_3d(
                   Tensor<2, dim>(unit_symmetric_tensor<dim>() + gradients[q]),
-                  hoop_stretch(context.geometry.is_axisymmetric(), fe_values, displacements, q));
+                  hoop_stretch(context.geometry.is_axisymmetric(),
+                               fe_values,
+                               displacements,
+                               q));
                 const SymmetricTensor<2, 3> sigma =
                   law.kirchhoff_stress(F,
                                        pressures[q],

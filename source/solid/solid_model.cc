@@ -118,10 +118,9 @@ namespace Spheroid
     {
       const double R = context.geometry.radius;
       // Forces are per unit depth in planar 2D.
-      force_scale = context.material.instantaneous_shear_modulus() *
-                    std::pow(R, context.geometry.force_is_per_unit_depth() ?
-                                  1 :
-                                  2);
+      force_scale =
+        context.material.instantaneous_shear_modulus() *
+        std::pow(R, context.geometry.force_is_per_unit_depth() ? 1 : 2);
       pressure_residual_scale =
         context.material.instantaneous_shear_modulus() / R;
     }
@@ -271,12 +270,16 @@ namespace Spheroid
                     }
                 }
             }
-          AssertThrow(Utilities::MPI::sum(n_rigid, context.mpi_communicator) >
-                        0,
-                      ExcMessage("Geometry/Symmetry = " + std::string(context.geometry.is_axisymmetric() ? "axisymmetric" : "full") + ": the mesh has no "
-                                 "node at the sample centre to hold it in "
-                                 "place; increase Global refinement or use "
-                                 "Symmetry = octant."));
+          AssertThrow(
+            Utilities::MPI::sum(n_rigid, context.mpi_communicator) > 0,
+            ExcMessage("Geometry/Symmetry = " +
+                       std::string(context.geometry.is_axisymmetric() ?
+                                     "axisymmetric" :
+                                     "full") +
+                       ": the mesh has no "
+                       "node at the sample centre to hold it in "
+                       "place; increase Global refinement or use "
+                       "Symmetry = octant."));
         }
       constraints.close();
     }

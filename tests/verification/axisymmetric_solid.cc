@@ -108,10 +108,10 @@ main(int argc, char **argv)
                                                octant_height,
                                                220e-6),
                        1e-2);
-  Testing::check_below("max |volume change|",
-                       Testing::max_difference(
-                         axisymmetric.column("volume_change"),
-                         std::vector<double>(times.size(), 0.),
-                         1.),
-                       1e-3);
+  Testing::check_below(
+    "max |volume change|",
+    Testing::max_difference(axisymmetric.column("volume_change"),
+                            std::vector<double>(times.size(), 0.),
+                            1.),
+    1e-3);
 }

@@ -134,7 +134,8 @@ namespace Testing
     const double peak =
       *std::max_element(exact_force.begin(), exact_force.end());
     // On the screen (not compared): the two curves every 12 s.
-    for (unsigned int i = 0; i < times.size(); i += (std::getenv("SPHEROID_ALL_ROWS") ? 1 : 24))
+    for (unsigned int i = 0; i < times.size();
+         i += (std::getenv("SPHEROID_ALL_ROWS") ? 1 : 24))
       std::cout << "  t = " << times[i] << ": force "
                 << statistics.column("force")[i] << " exact " << exact_force[i]
                 << ", height " << statistics.column("height")[i] << " exact "

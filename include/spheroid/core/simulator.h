@@ -12,10 +12,10 @@
 #include <spheroid/core/run_parameters.h>
 #include <spheroid/geometry/sample_geometry.h>
 
-#include <string>
 #include <spheroid/io/field_output.h>
 #include <spheroid/io/statistics_table.h>
 #include <spheroid/loading/loading_schedule.h>
+#include <string>
 
 #include <memory>
 

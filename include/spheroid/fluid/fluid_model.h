@@ -44,7 +44,11 @@ namespace Spheroid
     /// Measures of the flow state last assembled.
     struct FlowMeasures
     {
-      double       force           = 0; ///< upper plate, computed part [N]
+      /// Upper plate on the sample's surface, computed part [N].
+      double force = 0;
+      /// Upper plate on the ambient medium in its region (the reaction of
+      /// the forcing), computed part [N].
+      double       ambient_force   = 0;
       unsigned int active_points   = 0; ///< sample points pushed by a plate
       unsigned int switched_points = 0; ///< changed since the last iterate
     };
@@ -156,6 +160,8 @@ namespace Spheroid
       sample_volume_and_area(const Vector &level_set) const;
       void
       restore_volume(Vector &level_set);
+      void
+      keep_out_of_plates(Vector &level_set) const;
       std::pair<double, double>
       interface_extent(const Vector &level_set) const;
       /// Smallest and largest eigenvalue of A1 and B at nodes inside.
@@ -168,7 +174,7 @@ namespace Spheroid
       FluidSolverParameters  parameters;
       /// Works on 3D tensors: in 2D the third direction is the out-of-plane
       /// one (planar flow) or the hoop direction (axisymmetric).
-      FluidLaw<3>            law;
+      FluidLaw<3> law;
 
       dealii::MappingQ1<dim>  mapping;
       dealii::FESystem<dim>   flow_fe;
@@ -204,9 +210,12 @@ namespace Spheroid
       double             surface_penalty;    ///< sample contact [Pa / m]
       double             step_length = 0;
       double             minimal_cell_size;
-      double             initial_volume = 0;
-      FlowMeasures       measures;
-      unsigned int       contact_iterations = 0;
+      /// Vertical coordinate of each owned level-set DoF (Q1: a vertex).
+      std::vector<std::pair<dealii::types::global_dof_index, double>>
+                   scalar_dof_heights;
+      double       initial_volume = 0;
+      FlowMeasures measures;
+      unsigned int contact_iterations = 0;
     };
   } // namespace Fluid
 } // namespace Spheroid
