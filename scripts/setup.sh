@@ -9,7 +9,9 @@ cd "$(dirname "$0")/.."
 # dense BLAS kernels, and the optimised BLAS makes each factorisation about
 # five times faster than Debian's reference BLAS (it takes over libblas.so.3
 # through update-alternatives).
-packages=(libdeal.ii-dev cmake make g++ numdiff openmpi-bin ccache libopenblas0-pthread)
+# python3-matplotlib: the reports (scripts/report-*.py) draw their figures.
+packages=(libdeal.ii-dev cmake make g++ numdiff openmpi-bin ccache libopenblas0-pthread
+          python3-matplotlib)
 missing=()
 for p in "${packages[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")

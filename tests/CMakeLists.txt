@@ -34,6 +34,15 @@ foreach(_prm ${_application_tests})
   endforeach()
 endforeach()
 
+# The reports: each generator on a tiny scene (Debian's python3 with
+# python3-matplotlib, which scripts/setup.sh installs).
+find_program(DEBIAN_PYTHON NAMES python3 PATHS /usr/bin NO_DEFAULT_PATH)
+add_test(NAME report/compare
+  COMMAND ${DEBIAN_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/report/check_compare_report.py
+    $<TARGET_FILE:spheroid> ${PROJECT_SOURCE_DIR}/scripts/report-compare.py
+    ${CMAKE_CURRENT_BINARY_DIR}/report/compare)
+set_tests_properties(report/compare PROPERTIES TIMEOUT 600)
+
 file(GLOB _bad_inputs ${CMAKE_CURRENT_SOURCE_DIR}/bad_input/*.prm)
 foreach(_prm ${_bad_inputs})
   get_filename_component(_name ${_prm} NAME_WE)

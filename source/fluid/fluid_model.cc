@@ -10,6 +10,7 @@
 #include <deal.II/numerics/data_out.h>
 #include <deal.II/numerics/vector_tools.h>
 
+#include <spheroid/io/cell_table.h>
 #include <spheroid/fluid/fluid_model.h>
 
 #include <cmath>
@@ -462,6 +463,25 @@ namespace Spheroid
                                  t,
                                  context.run.output_directory,
                                  context.mpi_communicator);
+
+      // The von Mises stress and the level set once more, one row per cell
+      // at its centre (the last one written is the end time's).
+      std::vector<IO::CellSample<dim>> samples;
+      for (const auto &cell : scalar_dof_handler.active_cell_iterators())
+        if (cell->is_locally_owned())
+          {
+            double phi = 0;
+            for (const unsigned int v : cell->vertex_indices())
+              phi += fields.level_set(cell->vertex_dof_index(v, 0)) /
+                     cell->n_vertices();
+            samples.push_back(
+              {cell->center(), {q[cell->active_cell_index()], phi}});
+          }
+      IO::write_cell_table(context.run.output_directory +
+                             "/von_mises_cells.csv",
+                           {"von_mises", "level_set"},
+                           samples,
+                           context.mpi_communicator);
     }
 
 

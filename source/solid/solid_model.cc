@@ -12,6 +12,7 @@
 #include <deal.II/numerics/data_out.h>
 #include <deal.II/numerics/data_postprocessor.h>
 
+#include <spheroid/io/cell_table.h>
 #include <spheroid/solid/solid_model.h>
 
 #include <cmath>
@@ -612,6 +613,32 @@ namespace Spheroid
                                  t,
                                  context.run.output_directory,
                                  context.mpi_communicator);
+
+      // The von Mises stress once more, one row per cell at the current
+      // position of its centre (the last one written is the end time's).
+      Point<dim> unit_centre;
+      for (unsigned int d = 0; d < dim; ++d)
+        unit_centre[d] = 0.5;
+      FEValues<dim> centre_values(mapping,
+                                  fe,
+                                  Quadrature<dim>(unit_centre),
+                                  update_values | update_quadrature_points);
+      std::vector<Tensor<1, dim>>      u(1);
+      std::vector<IO::CellSample<dim>> samples;
+      for (const auto &cell : dof_handler.active_cell_iterators())
+        if (cell->is_locally_owned())
+          {
+            centre_values.reinit(cell);
+            centre_values[FEValuesExtractors::Vector(0)].get_function_values(
+              solution, u);
+            samples.push_back({centre_values.quadrature_point(0) + u[0],
+                               {q[cell->active_cell_index()]}});
+          }
+      IO::write_cell_table(context.run.output_directory +
+                             "/von_mises_cells.csv",
+                           {"von_mises"},
+                           samples,
+                           context.mpi_communicator);
     }
 
 
