@@ -42,6 +42,11 @@ add_test(NAME report/compare
     $<TARGET_FILE:spheroid> ${PROJECT_SOURCE_DIR}/scripts/report-compare.py
     ${CMAKE_CURRENT_BINARY_DIR}/report/compare)
 set_tests_properties(report/compare PROPERTIES TIMEOUT 600)
+add_test(NAME report/work_precision
+  COMMAND ${DEBIAN_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/report/check_work_precision_report.py
+    $<TARGET_FILE:spheroid> ${PROJECT_SOURCE_DIR}/scripts/report-work-precision.py
+    ${CMAKE_CURRENT_BINARY_DIR}/report/work_precision)
+set_tests_properties(report/work_precision PROPERTIES TIMEOUT 600)
 
 file(GLOB _bad_inputs ${CMAKE_CURRENT_SOURCE_DIR}/bad_input/*.prm)
 foreach(_prm ${_bad_inputs})
