@@ -36,11 +36,12 @@ import sys
 
 import matplotlib
 
+from report_tools import ROOT, interpolate, run_environment, software_version
+
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 import matplotlib.tri as mtri  # noqa: E402
 
-ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 RELEASES = ("slow", "instantaneous")
 MODELS = ("solid", "fluid")
 
@@ -82,8 +83,7 @@ def run_scene(prm, release, run_dir, args):
     command = [args.spheroid, scene]
     if args.ranks > 1:
         command = ["mpirun", "-np", str(args.ranks), "--oversubscribe"] + command
-    env = dict(os.environ, OMPI_ALLOW_RUN_AS_ROOT="1",
-               OMPI_ALLOW_RUN_AS_ROOT_CONFIRM="1")
+    env = run_environment()
     with open(os.path.join(run_dir, "screen.log"), "w") as log:
         status = subprocess.run(command, stdout=log, stderr=subprocess.STDOUT,
                                 env=env).returncode
@@ -150,22 +150,6 @@ def read_measured(path):
     if any(b <= a for a, b in zip(series[0], series[0][1:])):
         raise ReportError(f"{path}: time does not increase")
     return series[0], series[1], (series[2] if index[2] is not None else None)
-
-
-def interpolate(times, values, t):
-    if t <= times[0]:
-        return values[0]
-    if t >= times[-1]:
-        return values[-1]
-    lo, hi = 0, len(times) - 1
-    while hi - lo > 1:
-        mid = (lo + hi) // 2
-        if times[mid] <= t:
-            lo = mid
-        else:
-            hi = mid
-    w = (t - times[lo]) / (times[hi] - times[lo])
-    return (1 - w) * values[lo] + w * values[hi]
 
 
 def rms_misfit(model, measured_time, measured_force):
@@ -272,16 +256,6 @@ def parameter(text, name, default):
         return float(match[-1]) if match else default
     except ValueError:
         return default
-
-
-def software_version():
-    try:
-        described = subprocess.run(
-            ["git", "-C", ROOT, "describe", "--always", "--dirty"],
-            capture_output=True, text=True).stdout.strip()
-    except OSError:
-        described = ""
-    return described or "unknown"
 
 
 def write_html(out, rows, figures, scenes, measured_note, misfits):

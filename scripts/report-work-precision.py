@@ -32,10 +32,11 @@ import sys
 
 import matplotlib
 
+from report_tools import ROOT, interpolate, run_environment, software_version
+
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 
-ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 
 
 class ReportError(Exception):
@@ -70,8 +71,7 @@ def run_once(prm_text, name, overrides, out, spheroid):
     scene = os.path.join(run_dir, "scene.prm")
     with open(scene, "w") as f:
         f.write(text)
-    env = dict(os.environ, OMPI_ALLOW_RUN_AS_ROOT="1",
-               OMPI_ALLOW_RUN_AS_ROOT_CONFIRM="1")
+    env = run_environment()
     print(f"running {name}", flush=True)
     with open(os.path.join(run_dir, "screen.log"), "w") as log:
         status = subprocess.run([spheroid, scene], stdout=log,
@@ -84,22 +84,6 @@ def run_once(prm_text, name, overrides, out, spheroid):
     with open(os.path.join(run_dir, "statistics.csv"), newline="") as f:
         rows = list(csv.DictReader(f))
     return {k: [float(r[k]) for r in rows] for k in rows[0]}
-
-
-def interpolate(times, values, t):
-    if t <= times[0]:
-        return values[0]
-    if t >= times[-1]:
-        return values[-1]
-    lo, hi = 0, len(times) - 1
-    while hi - lo > 1:
-        mid = (lo + hi) // 2
-        if times[mid] <= t:
-            lo = mid
-        else:
-            hi = mid
-    w = (t - times[lo]) / (times[hi] - times[lo])
-    return (1 - w) * values[lo] + w * values[hi]
 
 
 def errors(table, reference):
@@ -256,12 +240,7 @@ def main():
                                       for k in keys) + "</tr>\n" + "".join(
         "<tr>" + "".join(f"<td>{cell(r[k])}</td>" for k in keys) + "</tr>\n"
         for r in rows) + "</table>\n"
-    try:
-        version = subprocess.run(["git", "-C", ROOT, "describe", "--always",
-                                  "--dirty"], capture_output=True,
-                                 text=True).stdout.strip() or "unknown"
-    except OSError:
-        version = "unknown"
+    version = software_version()
     page = f"""<!DOCTYPE html>
 <html><head><meta charset="utf-8"><title>spheroid: error against run time</title>
 <style>body{{font-family:sans-serif;max-width:72em;margin:auto}}

@@ -407,8 +407,8 @@ namespace Spheroid
                   axisymmetric ?
                     velocities[q][0] / flow_values.quadrature_point(q)[0] :
                     0.;
-                const SymmetricTensor<2, 3> D = symmetrize(
-                  embedded_velocity_gradient<dim>(gradients[q], hoop_rate));
+                const SymmetricTensor<2, 3> D =
+                  symmetrize(embedded<dim>(gradients[q], hoop_rate));
                 // Cauchy stress -p I + tau in 3D (planar flow: tau_33 = 0).
                 const SymmetricTensor<2, 3> tau =
                   H * law.extra_stress(D, scalars.tensors(q)) +

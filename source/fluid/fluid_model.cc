@@ -10,8 +10,8 @@
 #include <deal.II/numerics/data_out.h>
 #include <deal.II/numerics/vector_tools.h>
 
-#include <spheroid/io/cell_table.h>
 #include <spheroid/fluid/fluid_model.h>
+#include <spheroid/io/cell_table.h>
 
 #include <cmath>
 #include <limits>

@@ -277,8 +277,7 @@ namespace Spheroid
                 const double hoop_rate =
                   axisymmetric ? v[q][0] / flow_values.quadrature_point(q)[0] :
                                  0.;
-                const Tensor<2, 3> L_3d =
-                  embedded_velocity_gradient<dim>(L[q], hoop_rate);
+                const Tensor<2, 3> L_3d = embedded<dim>(L[q], hoop_rate);
                 if (H == 0 || !law.admissible(L_3d))
                   continue;
                 const ElasticTensors<3> tensors =

@@ -13,10 +13,10 @@ namespace Spheroid
   {
     template <int dim>
     void
-    write_cell_table(const std::string                   &filename,
-                     const std::vector<std::string>      &value_names,
+    write_cell_table(const std::string                  &filename,
+                     const std::vector<std::string>     &value_names,
                      const std::vector<CellSample<dim>> &local_samples,
-                     const MPI_Comm                       mpi_communicator)
+                     const MPI_Comm                      mpi_communicator)
     {
       // Flatten each rank's samples into one vector of doubles to gather.
       const unsigned int  row_length = dim + value_names.size();

@@ -19,6 +19,7 @@
 #include <deal.II/fe/fe_values.h>
 #include <deal.II/grid/filtered_iterator.h>
 
+#include <spheroid/core/embedded_tensors.h>
 #include <spheroid/core/von_mises.h>
 #include <spheroid/solid/solid_model.h>
 
@@ -33,21 +34,6 @@ namespace Spheroid
 
     namespace
     {
-      /// The 3D deformation gradient of a 2D or 3D one; @p hoop_stretch is
-      /// F_zz in 2D (1 in plane strain, r/R when axisymmetric).
-      template <int dim>
-      Tensor<2, 3>
-      deformation_3d(const Tensor<2, dim> &F, const double hoop_stretch)
-      {
-        Tensor<2, 3> F_3d;
-        for (unsigned int a = 0; a < dim; ++a)
-          for (unsigned int b = 0; b < dim; ++b)
-            F_3d[a][b] = F[a][b];
-        if (dim == 2)
-          F_3d[2][2] = hoop_stretch;
-        return F_3d;
-      }
-
       /// F_thth = r/R at quadrature point @p q in an axisymmetric scene, 1
       /// (F_zz of plane strain) otherwise.
       template <int dim>
@@ -63,17 +49,6 @@ namespace Spheroid
         return (R + displacements[q][0]) / R;
       }
 
-      /// The first dim x dim block of a 3D tensor.
-      template <int dim>
-      SymmetricTensor<2, dim>
-      leading_block(const SymmetricTensor<2, 3> &t)
-      {
-        SymmetricTensor<2, dim> block;
-        for (unsigned int a = 0; a < dim; ++a)
-          for (unsigned int b = a; b < dim; ++b)
-            block[a][b] = t[a][b];
-        return block;
-      }
     } // namespace
 
 
@@ -208,7 +183,7 @@ namespace Spheroid
           const double         hoop_stretch = axisymmetric ? r / X[0] : 1;
           const Tensor<2, dim> F =
             unit_symmetric_tensor<dim>() + scratch.displacement_gradients[q];
-          const Tensor<2, 3> F_3d = deformation_3d(F, hoop_stretch);
+          const Tensor<2, 3> F_3d = embedded<dim>(F, hoop_stretch);
           const double       J    = determinant(F_3d);
           if (!(J > 0))
             {
@@ -505,12 +480,11 @@ namespace Spheroid
                 const Tensor<2, dim> F =
                   unit_symmetric_tensor<dim>() + gradients[q];
                 point_history[q]->state = law.updated_state(
-                  deformation_3d(
-                    F,
-                    hoop_stretch(context.geometry.is_axisymmetric(),
-                                 fe_values,
-                                 displacements,
-                                 q)),
+                  embedded<dim>(F,
+                                hoop_stretch(context.geometry.is_axisymmetric(),
+                                             fe_values,
+                                             displacements,
+                                             q)),
                   point_history[q]->state);
               }
 
@@ -576,12 +550,13 @@ namespace Spheroid
             double     integral = 0, measure = 0;
             for (const unsigned int q : fe_values.quadrature_point_indices())
               {
-                const Tensor<2, 3> F = deformation_3d(
-                  Tensor<2, dim>(unit_symmetric_tensor<dim>() + gradients[q]),
-                  hoop_stretch(context.geometry.is_axisymmetric(),
-                               fe_values,
-                               displacements,
-                               q));
+                const Tensor<2, 3> F =
+                  embedded<dim>(Tensor<2, dim>(unit_symmetric_tensor<dim>() +
+                                               gradients[q]),
+                                hoop_stretch(context.geometry.is_axisymmetric(),
+                                             fe_values,
+                                             displacements,
+                                             q));
                 const SymmetricTensor<2, 3> sigma =
                   law.kirchhoff_stress(F,
                                        pressures[q],

@@ -619,7 +619,7 @@ namespace Spheroid
       Point<dim> unit_centre;
       for (unsigned int d = 0; d < dim; ++d)
         unit_centre[d] = 0.5;
-      FEValues<dim> centre_values(mapping,
+      FEValues<dim>                    centre_values(mapping,
                                   fe,
                                   Quadrature<dim>(unit_centre),
                                   update_values | update_quadrature_points);

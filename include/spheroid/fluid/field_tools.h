@@ -6,6 +6,7 @@
 #include <deal.II/dofs/dof_handler.h>
 #include <deal.II/fe/fe_values.h>
 
+#include <spheroid/core/embedded_tensors.h>
 #include <spheroid/fluid/fluid_law.h>
 
 #include <array>
@@ -67,52 +68,6 @@ namespace Spheroid
         &cell->get_triangulation(), cell->level(), cell->index(), &other);
     }
 
-    /// The 3D tensor whose first dim x dim block has the components
-    /// @p in_plane (deal.II's unrolled order) and whose [2][2] entry in 2D is
-    /// @p out_of_plane (1 in planar flow, the hoop component when
-    /// axisymmetric).
-    template <int dim>
-    dealii::SymmetricTensor<2, 3>
-    embedded_tensor(const dealii::SymmetricTensor<2, dim> &in_plane,
-                    const double                           out_of_plane)
-    {
-      dealii::SymmetricTensor<2, 3> t;
-      for (unsigned int a = 0; a < dim; ++a)
-        for (unsigned int b = a; b < dim; ++b)
-          t[a][b] = in_plane[a][b];
-      if (dim == 2)
-        t[2][2] = out_of_plane;
-      return t;
-    }
-
-    /// The first dim x dim block of a 3D tensor.
-    template <int dim, class Tensor3>
-    dealii::SymmetricTensor<2, dim>
-    leading_block(const Tensor3 &t)
-    {
-      dealii::SymmetricTensor<2, dim> block;
-      for (unsigned int a = 0; a < dim; ++a)
-        for (unsigned int b = a; b < dim; ++b)
-          block[a][b] = t[a][b];
-      return block;
-    }
-
-    /// The 3D velocity gradient of a dim-dimensional one; in 2D its [2][2]
-    /// entry is @p hoop_rate (v_r / r when axisymmetric, 0 in planar flow).
-    template <int dim>
-    dealii::Tensor<2, 3>
-    embedded_velocity_gradient(const dealii::Tensor<2, dim> &L,
-                               const double                  hoop_rate)
-    {
-      dealii::Tensor<2, 3> L_3d;
-      for (unsigned int a = 0; a < dim; ++a)
-        for (unsigned int b = 0; b < dim; ++b)
-          L_3d[a][b] = L[a][b];
-      if (dim == 2)
-        L_3d[2][2] = hoop_rate;
-      return L_3d;
-    }
-
     /**
      * Level set and tensor components at the quadrature points of a cell.
      * The tensors come out three-dimensional: in 2D their third direction is
@@ -163,9 +118,8 @@ namespace Spheroid
       ElasticTensors<3>
       tensors(const unsigned int q) const
       {
-        return {embedded_tensor<dim>(tensor_at<dim>(maxwell, q),
-                                     maxwell_hoop[q]),
-                embedded_tensor<dim>(tensor_at<dim>(total, q), total_hoop[q])};
+        return {embedded<dim>(tensor_at<dim>(maxwell, q), maxwell_hoop[q]),
+                embedded<dim>(tensor_at<dim>(total, q), total_hoop[q])};
       }
 
       bool                                          with_hoop;

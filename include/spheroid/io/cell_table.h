@@ -28,10 +28,10 @@ namespace Spheroid
      */
     template <int dim>
     void
-    write_cell_table(const std::string                   &filename,
-                     const std::vector<std::string>      &value_names,
+    write_cell_table(const std::string                  &filename,
+                     const std::vector<std::string>     &value_names,
                      const std::vector<CellSample<dim>> &local_samples,
-                     const MPI_Comm                       mpi_communicator);
+                     const MPI_Comm                      mpi_communicator);
   } // namespace IO
 } // namespace Spheroid
 

@@ -1,0 +1,42 @@
+"""What the report scripts share: curves, the environment of a run, the
+software version."""
+
+import os
+import subprocess
+
+ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
+
+
+def interpolate(times, values, t):
+    """The piecewise linear curve (times, values) at t, constant beyond its
+    ends."""
+    if t <= times[0]:
+        return values[0]
+    if t >= times[-1]:
+        return values[-1]
+    lo, hi = 0, len(times) - 1
+    while hi - lo > 1:
+        mid = (lo + hi) // 2
+        if times[mid] <= t:
+            lo = mid
+        else:
+            hi = mid
+    w = (t - times[lo]) / (times[hi] - times[lo])
+    return (1 - w) * values[lo] + w * values[hi]
+
+
+def run_environment():
+    """The environment for spheroid: Open MPI refuses root without consent."""
+    return dict(os.environ, OMPI_ALLOW_RUN_AS_ROOT="1",
+                OMPI_ALLOW_RUN_AS_ROOT_CONFIRM="1")
+
+
+def software_version():
+    """git describe of the checkout, or "unknown"."""
+    try:
+        described = subprocess.run(
+            ["git", "-C", ROOT, "describe", "--always", "--dirty"],
+            capture_output=True, text=True).stdout.strip()
+    except OSError:
+        described = ""
+    return described or "unknown"
