@@ -48,7 +48,6 @@ namespace Spheroid
         const double R = fe_values.quadrature_point(q)[0];
         return (R + displacements[q][0]) / R;
       }
-
     } // namespace
 
 
@@ -177,13 +176,16 @@ namespace Spheroid
       for (const unsigned int q : scratch.fe_values.quadrature_point_indices())
         {
           const Point<dim> &X = scratch.fe_values.quadrature_point(q);
-          // Gauss points lie inside the cells, so r > 0 even next to the axis.
-          const double r =
-            axisymmetric ? X[0] + scratch.displacements[q][0] : 1;
-          const double         hoop_stretch = axisymmetric ? r / X[0] : 1;
+          // Gauss points lie inside the cells, so R > 0 even next to the
+          // axis; r is the current radius (axisymmetric only).
+          const double         stretch = hoop_stretch(axisymmetric,
+                                              scratch.fe_values,
+                                              scratch.displacements,
+                                              q);
+          const double         r       = X[0] * stretch;
           const Tensor<2, dim> F =
             unit_symmetric_tensor<dim>() + scratch.displacement_gradients[q];
-          const Tensor<2, 3> F_3d = embedded<dim>(F, hoop_stretch);
+          const Tensor<2, 3> F_3d = embedded<dim>(F, stretch);
           const double       J    = determinant(F_3d);
           if (!(J > 0))
             {
