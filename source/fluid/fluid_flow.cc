@@ -413,11 +413,9 @@ namespace Spheroid
                 const SymmetricTensor<2, 3> tau =
                   H * law.extra_stress(D, scalars.tensors(q)) +
                   (1 - H) * 2 * parameters.ambient_viscosity * D;
-                integral +=
-                  von_mises_stress<3>(tau - pressures[q] *
-                                              unit_symmetric_tensor<3>(),
-                                      0) *
-                  flow_values.JxW(q);
+                integral += von_mises_stress(
+                              tau - pressures[q] * unit_symmetric_tensor<3>()) *
+                            flow_values.JxW(q);
                 measure += flow_values.JxW(q);
               }
             von_mises[cell->active_cell_index()] = integral / measure;

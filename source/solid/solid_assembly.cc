@@ -565,7 +565,7 @@ namespace Spheroid
                                        point_history[q]->state) /
                   determinant(F);
                 // The 3D stress is complete: no out-of-plane stress to add.
-                integral += von_mises_stress<3>(sigma, 0) * fe_values.JxW(q);
+                integral += von_mises_stress(sigma) * fe_values.JxW(q);
                 measure += fe_values.JxW(q);
               }
             von_mises[cell->active_cell_index()] = integral / measure;

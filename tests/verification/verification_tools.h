@@ -15,6 +15,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdlib>
 #include <iostream>
 #include <string>
 
@@ -133,7 +134,8 @@ namespace Testing
       }
     const double peak =
       *std::max_element(exact_force.begin(), exact_force.end());
-    // On the screen (not compared): the two curves every 12 s.
+    // On the screen (not compared): the two curves every 12 s, or every row
+    // with the environment variable SPHEROID_ALL_ROWS set (for studies).
     for (unsigned int i = 0; i < times.size();
          i += (std::getenv("SPHEROID_ALL_ROWS") ? 1 : 24))
       std::cout << "  t = " << times[i] << ": force "
