@@ -47,6 +47,11 @@ add_test(NAME report/work_precision
     $<TARGET_FILE:spheroid> ${PROJECT_SOURCE_DIR}/scripts/report-work-precision.py
     ${CMAKE_CURRENT_BINARY_DIR}/report/work_precision)
 set_tests_properties(report/work_precision PROPERTIES TIMEOUT 600)
+add_test(NAME report/stability
+  COMMAND ${DEBIAN_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/report/check_stability_report.py
+    $<TARGET_FILE:spheroid> ${PROJECT_SOURCE_DIR}/scripts/report-stability.py
+    ${CMAKE_CURRENT_BINARY_DIR}/report/stability)
+set_tests_properties(report/stability PROPERTIES TIMEOUT 600)
 
 file(GLOB _bad_inputs ${CMAKE_CURRENT_SOURCE_DIR}/bad_input/*.prm)
 foreach(_prm ${_bad_inputs})

@@ -22,6 +22,7 @@ namespace Spheroid
     Loading::LoadingSchedule::declare_parameters(prm);
     Contact::ContactParameters::declare_parameters(prm);
     MaterialParameters::declare_parameters(prm);
+    PhysicsParameters::declare_parameters(prm);
     IO::FieldOutput::declare_parameters(prm);
     Solid::SolidModel<3>::declare_parameters(prm);
     Fluid::FluidModel<3>::declare_parameters(prm);
@@ -69,6 +70,7 @@ namespace Spheroid
   {
     run_parameters.parse_parameters(prm);
     material.parse_parameters(prm);
+    physics.parse_parameters(prm);
     schedule.parse_parameters(prm);
     geometry.parse_parameters(prm);
     contact.parse_parameters(prm);
@@ -86,6 +88,7 @@ namespace Spheroid
     const SimulationContext<dim> context{mpi_communicator,
                                          run_parameters,
                                          material,
+                                         physics,
                                          schedule,
                                          geometry,
                                          contact,
@@ -127,6 +130,28 @@ namespace Spheroid
                            std::to_string(geometry.initial_height()) +
                            " m) flat; keep it below 95 % of the height."));
     AssertThrow(run_parameters.dimension == dim, ExcInternalError());
+    AssertThrow(physics.surface_tension == 0 || run_parameters.model == "fluid",
+                ExcMessage("Physics/Surface tension: the solid model has no "
+                           "surface tension; set it to 0 or use Model = "
+                           "fluid."));
+    AssertThrow(geometry.shape != Geometry::Shape::ellipsoid ||
+                  run_parameters.model == "fluid",
+                ExcMessage("Geometry/Shape = ellipsoid: the solid model "
+                           "meshes spheres, cylinders and cubes only; use "
+                           "Model = fluid."));
+    if (physics.has_net_weight())
+      {
+        AssertThrow(!geometry.is_reduced(),
+                    ExcMessage("Physics/Gravity: a sample with a net weight "
+                               "is not symmetric about its mid-plane; use "
+                               "Geometry/Symmetry = axisymmetric or full "
+                               "instead of octant."));
+        AssertThrow(schedule.release != Loading::Release::instantaneous,
+                    ExcMessage("Physics/Gravity: with Loading/Release = "
+                               "instantaneous no plate is left to carry the "
+                               "sample's weight; use slow or none, or equal "
+                               "densities."));
+      }
   }
 
 

@@ -95,6 +95,8 @@ namespace Spheroid
 
       const double       eps    = smoothing_width();
       const FluidModuli &moduli = law.moduli();
+      const double weight_density = context.physics.buoyant_weight_density();
+      const double surface_tension = context.physics.surface_tension;
       const bool         sticking =
         (context.contact.friction == Contact::Friction::sticking);
 
@@ -176,9 +178,10 @@ namespace Spheroid
                                   outer_product(n, n));
                     P += P_plate;
                     P_vp += P_plate * v_plate;
-                    if (plate.side == plates.upper.side)
-                      measures.ambient_force +=
-                        (P_plate * (v_now[q] - v_plate)) * n * JxW;
+                    (plate.side == plates.upper.side ?
+                       measures.ambient_force :
+                       measures.lower_ambient_force) +=
+                      (P_plate * (v_now[q] - v_plate)) * n * JxW;
                   }
 
                 // Node pair (I, J), components (a, b), with g = grad N:
@@ -197,6 +200,11 @@ namespace Spheroid
                     for (unsigned int a = 0; a < dim; ++a)
                       cell_rhs(node_dofs[I][a]) +=
                         (-H * tau_g[I][a] + P_vp[a] * N[I]) * JxW;
+                    // Gravity on the sample, less the buoyancy (the ambient
+                    // medium's hydrostatic pressure is left out of p).
+                    if (weight_density != 0)
+                      cell_rhs(node_dofs[I][dim - 1]) -=
+                        H * weight_density * N[I] * JxW;
                     if (axisymmetric)
                       {
                         cell_rhs(node_dofs[I][0]) -=
@@ -238,12 +246,18 @@ namespace Spheroid
                         }
                   }
               }
-            if (!plates.plates.empty() && is_cut(scalar_cell))
-              add_surface_contact(cell,
-                                  surface_generator,
-                                  cell_matrix,
-                                  cell_rhs,
-                                  previous_iterate);
+            if ((!plates.plates.empty() || surface_tension != 0) &&
+                is_cut(scalar_cell))
+              {
+                surface_generator.generate(cell);
+                const NonMatching::ImmersedSurfaceQuadrature<dim> &surface =
+                  surface_generator.get_surface_quadrature();
+                if (surface.size() > 0 && !plates.plates.empty())
+                  add_surface_contact(
+                    cell, surface, cell_matrix, cell_rhs, previous_iterate);
+                if (surface.size() > 0 && surface_tension != 0)
+                  add_surface_tension(cell, surface, cell_matrix, cell_rhs);
+              }
             cell->get_dof_indices(dof_indices);
             flow_constraints.distribute_local_to_global(
               cell_matrix, cell_rhs, dof_indices, flow_matrix, flow_rhs);
@@ -255,10 +269,73 @@ namespace Spheroid
       measures.force      = Utilities::MPI::sum(measures.force, comm);
       measures.ambient_force =
         Utilities::MPI::sum(measures.ambient_force, comm);
+      measures.lower_force = Utilities::MPI::sum(measures.lower_force, comm);
+      measures.lower_ambient_force =
+        Utilities::MPI::sum(measures.lower_ambient_force, comm);
       measures.active_points =
         Utilities::MPI::sum(measures.active_points, comm);
       measures.switched_points =
         Utilities::MPI::sum(measures.switched_points, comm);
+    }
+
+
+
+    template <int dim>
+    void
+    FluidModel<dim>::add_surface_tension(
+      const typename DoFHandler<dim>::active_cell_iterator &cell,
+      const NonMatching::ImmersedSurfaceQuadrature<dim>    &surface_quadrature,
+      FullMatrix<double>                                   &cell_matrix,
+      dealii::Vector<double>                               &cell_rhs) const
+    {
+      // The surface energy gamma |Gamma| does the virtual work
+      // -gamma int_Gamma P : grad w ds on a velocity w (P = I - n n, the
+      // projection onto the surface; axisymmetric, plus the hoop part
+      // w_r / r): the Laplace-Beltrami form of gamma kappa n, with no
+      // curvature to compute.  Taken at the surface's position at the end
+      // of the step, x + dt u (semi-implicit), it adds
+      // dt gamma int grad_Gamma u : grad_Gamma w ds to the matrix, which
+      // lifts the explicit capillary step limit (dt below about
+      // eta h / gamma).
+      TimerOutput::Scope scope(context.timer, "surface tension");
+      const FEValuesExtractors::Vector          velocity(0);
+      NonMatching::FEImmersedSurfaceValues<dim> values(
+        mapping,
+        flow_fe,
+        surface_quadrature,
+        update_values | update_gradients | update_quadrature_points |
+          update_normal_vectors | update_JxW_values);
+      values.reinit(typename DoFHandler<dim>::cell_iterator(cell));
+      const double       gamma        = context.physics.surface_tension;
+      const bool         axisymmetric = context.geometry.is_axisymmetric();
+      const unsigned int n_dofs       = flow_fe.n_dofs_per_cell();
+      std::vector<Tensor<2, dim>> surface_gradient(n_dofs);
+      std::vector<double>         hoop(n_dofs);
+      for (const unsigned int q : values.quadrature_point_indices())
+        {
+          const Point<dim>     &x = values.quadrature_point(q);
+          const Tensor<1, dim> &n = values.normal_vector(q);
+          const double JxW = values.JxW(q) * context.geometry.measure_weight(x);
+          const Tensor<2, dim> P =
+            Tensor<2, dim>(unit_symmetric_tensor<dim>()) - outer_product(n, n);
+          for (unsigned int i = 0; i < n_dofs; ++i)
+            {
+              surface_gradient[i] = values[velocity].gradient(i, q) * P;
+              hoop[i] =
+                axisymmetric ? values[velocity].value(i, q)[0] / x[0] : 0.;
+            }
+          for (unsigned int i = 0; i < n_dofs; ++i)
+            {
+              // P : grad w = trace of the surface gradient (P P = P).
+              cell_rhs(i) -= gamma * (trace(surface_gradient[i]) + hoop[i]) * JxW;
+              for (unsigned int j = 0; j < n_dofs; ++j)
+                cell_matrix(i, j) +=
+                  step_length * gamma *
+                  (scalar_product(surface_gradient[j], surface_gradient[i]) +
+                   hoop[j] * hoop[i]) *
+                  JxW;
+            }
+        }
     }
 
 
@@ -285,7 +362,7 @@ namespace Spheroid
     void
     FluidModel<dim>::add_surface_contact(
       const typename DoFHandler<dim>::active_cell_iterator &cell,
-      NonMatching::DiscreteQuadratureGenerator<dim>        &surface_generator,
+      const NonMatching::ImmersedSurfaceQuadrature<dim>    &surface_quadrature,
       FullMatrix<double>                                   &cell_matrix,
       dealii::Vector<double>                               &cell_rhs,
       const Vector                                         &previous_iterate)
@@ -296,11 +373,6 @@ namespace Spheroid
       // plate's face at t_n+1, n the plate normal), is pushed back with
       // kappa_s g; the plates never pull.  On a surface, unlike a
       // volume, this constrains no layer of the sample and does not lock.
-      surface_generator.generate(cell);
-      const NonMatching::ImmersedSurfaceQuadrature<dim> &surface_quadrature =
-        surface_generator.get_surface_quadrature();
-      if (surface_quadrature.size() == 0)
-        return;
       const FEValuesExtractors::Vector          velocity(0);
       NonMatching::FEImmersedSurfaceValues<dim> surface_values(
         mapping,
@@ -338,8 +410,9 @@ namespace Spheroid
               if (!active)
                 continue;
               ++measures.active_points;
-              if (plate.side == plates.upper.side)
-                measures.force += surface_penalty * gap_now * JxW;
+              (plate.side == plates.upper.side ? measures.force :
+                                                 measures.lower_force) +=
+                surface_penalty * gap_now * JxW;
               // Traction on the sample: -kappa_s (depth + dt (v - v_p).n) n.
               Tensor<2, dim> K = outer_product(n, n);
               if (sticking)
@@ -421,6 +494,59 @@ namespace Spheroid
             von_mises[cell->active_cell_index()] = integral / measure;
           }
       return von_mises;
+    }
+
+
+
+    template <int dim>
+    std::pair<double, double>
+    FluidModel<dim>::sample_pressure_and_speed() const
+    {
+      const FEValuesExtractors::Vector velocity(0);
+      const FEValuesExtractors::Scalar pressure(dim);
+      FEValues<dim>                    flow_values(mapping,
+                                flow_fe,
+                                quadrature,
+                                update_values | update_quadrature_points |
+                                  update_JxW_values);
+      FEValues<dim>                    scalar_values(mapping,
+                                  scalar_fe,
+                                  quadrature,
+                                  update_values);
+      const unsigned int               n_q = quadrature.size();
+      std::vector<double>              pressures(n_q), level_set(n_q);
+      std::vector<Tensor<1, dim>>      velocities(n_q);
+      const double                     eps = smoothing_width();
+      double pressure_integral = 0, measure = 0, speed = 0;
+      for (const auto &cell : flow_dof_handler.active_cell_iterators())
+        if (cell->is_locally_owned())
+          {
+            flow_values.reinit(cell);
+            scalar_values.reinit(same_cell<dim>(cell, scalar_dof_handler));
+            scalar_values.get_function_values(fields.level_set, level_set);
+            flow_values[velocity].get_function_values(flow_solution,
+                                                      velocities);
+            flow_values[pressure].get_function_values(flow_solution, pressures);
+            for (unsigned int q = 0; q < n_q; ++q)
+              {
+                // The mean over the sample clear of its smoothed surface,
+                // where the pressure ramps down to the ambient one.
+                const double inside = (level_set[q] <= -eps ? 1. : 0.);
+                const double JxW =
+                  flow_values.JxW(q) * context.geometry.measure_weight(
+                                         flow_values.quadrature_point(q));
+                pressure_integral += inside * pressures[q] * JxW;
+                measure += inside * JxW;
+                if (level_set[q] < 0)
+                  speed = std::max(speed, velocities[q].norm());
+              }
+          }
+      const MPI_Comm comm = context.mpi_communicator;
+      measure             = Utilities::MPI::sum(measure, comm);
+      return {measure > 0 ?
+                Utilities::MPI::sum(pressure_integral, comm) / measure :
+                0.,
+              Utilities::MPI::max(speed, comm)};
     }
 
 

@@ -14,8 +14,10 @@
 #include <spheroid/io/cell_table.h>
 
 #include <cmath>
+#include <iomanip>
 #include <limits>
 #include <map>
+#include <sstream>
 
 namespace Spheroid
 {
@@ -43,6 +45,13 @@ namespace Spheroid
                         Patterns::Integer(1, 100),
                         "Stokes solves per step to settle which sample points "
                         "the plates push; more counts as a failed step.");
+      prm.declare_entry("Maximum interface Courant number",
+                        "1",
+                        Patterns::Double(0),
+                        "Largest distance, in cells, that the sample's surface "
+                        "may move in one step; a longer step is cut (the "
+                        "transport and the plate contact see the surface "
+                        "only where it was at the start of the step).");
       prm.declare_entry("Direct solver",
                         "Amesos_Mumps",
                         Patterns::Selection("Amesos_Mumps|Amesos_Klu"),
@@ -60,6 +69,8 @@ namespace Spheroid
       ambient_viscosity      = prm.get_double("Ambient viscosity");
       interface_thickness    = prm.get_double("Interface thickness");
       max_contact_iterations = prm.get_integer("Maximum contact iterations");
+      max_interface_courant =
+        prm.get_double("Maximum interface Courant number");
       direct_solver          = prm.get("Direct solver");
       prm.leave_subsection();
     }
@@ -336,6 +347,22 @@ namespace Spheroid
         }
       status.n_nonlinear_iterations = contact_iterations;
 
+      // A surface that moves more than a cell or so in the step lands
+      // beyond the plates (the contact pushes the surface where it was at
+      // t_n): at 300 um/s the paper scene's compression in one step ended a
+      // cell through each plate with three times the solid's force.
+      const double courant = interface_courant_number(flow_solution);
+      if (courant > parameters.max_interface_courant)
+        {
+          std::ostringstream message;
+          message << "the sample's surface would move " << std::setprecision(3)
+                  << courant << " cells in the step (Fluid solver/Maximum "
+                  << "interface Courant number = "
+                  << parameters.max_interface_courant << ")";
+          status.summary = message.str();
+          return status;
+        }
+
       // 2. Transport with the new velocity, 3. the tensors' local update with
       // its gradient, 4. the volume.
       transport(fields, transported, flow_solution);
@@ -398,12 +425,27 @@ namespace Spheroid
                              (measures.force + measures.ambient_force));
       statistics.add_value("ambient_force",
                            geometry.force_factor() * measures.ambient_force);
+      // With octant symmetry the lower plate is the upper one's mirror.
+      statistics.add_value(
+        "lower_plate_force",
+        geometry.force_factor() *
+          (geometry.is_reduced() ?
+             measures.force + measures.ambient_force :
+             measures.lower_force + measures.lower_ambient_force));
+      const auto [left, right] = interface_extent(fields.level_set, 0);
+      statistics.add_value("width", geometry.width_from_extent(left, right));
       statistics.add_value("volume", geometry.volume_factor() * volume);
       statistics.add_value("volume_change", volume / initial_volume - 1);
       const auto [smallest, largest] = tensor_eigenvalue_range(fields);
       statistics.add_value("smallest_tensor_eigenvalue", smallest);
       statistics.add_value("largest_tensor_eigenvalue", largest);
       statistics.add_value("pushed_points", measures.active_points);
+      // The sample's mean pressure (a drop at rest: the capillary pressure
+      // jump, the ambient medium being at p = 0 on the open boundary) and
+      // its largest speed (a drop at rest: the spurious currents).
+      const auto [mean_pressure, largest_speed] = sample_pressure_and_speed();
+      statistics.add_value("mean_sample_pressure", mean_pressure);
+      statistics.add_value("max_sample_speed", largest_speed);
       statistics.add_value("dofs", flow_dof_handler.n_dofs());
     }
 

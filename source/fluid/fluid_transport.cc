@@ -473,7 +473,8 @@ namespace Spheroid
 
     template <int dim>
     std::pair<double, double>
-    FluidModel<dim>::interface_extent(const Vector &level_set) const
+    FluidModel<dim>::interface_extent(const Vector      &level_set,
+                                      const unsigned int direction) const
     {
       // Lowest and highest point of the sample: the vertical coordinates of
       // inside vertices and of the zero crossings along cell edges (phi is
@@ -490,8 +491,8 @@ namespace Spheroid
                 GeometryInfo<dim>::line_to_cell_vertices(l, 1);
               const double phi_a = level_set(cell->vertex_dof_index(a, 0));
               const double phi_b = level_set(cell->vertex_dof_index(b, 0));
-              const double z_a   = cell->vertex(a)[dim - 1];
-              const double z_b   = cell->vertex(b)[dim - 1];
+              const double z_a   = cell->vertex(a)[direction];
+              const double z_b   = cell->vertex(b)[direction];
               for (const auto &[phi_v, z_v] :
                    {std::make_pair(phi_a, z_a), std::make_pair(phi_b, z_b)})
                 if (phi_v <= 0)
@@ -509,6 +510,30 @@ namespace Spheroid
       const MPI_Comm comm = context.mpi_communicator;
       return {Utilities::MPI::min(lowest, comm),
               Utilities::MPI::max(highest, comm)};
+    }
+
+
+
+    template <int dim>
+    double
+    FluidModel<dim>::interface_courant_number(const Vector &velocity_field) const
+    {
+      // The velocity at the vertices of the cells the zero level set cuts.
+      const FEValuesExtractors::Vector velocity(0);
+      const QTrapezoid<dim>            vertices;
+      FEValues<dim> values(mapping, flow_fe, vertices, update_values);
+      std::vector<Tensor<1, dim>> u(vertices.size());
+      double                      courant = 0;
+      for (const auto &cell : scalar_dof_handler.active_cell_iterators())
+        if (cell->is_locally_owned() && is_cut(cell))
+          {
+            values.reinit(same_cell<dim>(cell, flow_dof_handler));
+            values[velocity].get_function_values(velocity_field, u);
+            const double h = cell->minimum_vertex_distance();
+            for (const Tensor<1, dim> &u_q : u)
+              courant = std::max(courant, u_q.norm() * step_length / h);
+          }
+      return Utilities::MPI::max(courant, context.mpi_communicator);
     }
 
 

@@ -29,11 +29,15 @@ namespace Spheroid
       prm.declare_entry("Shape",
                         "sphere",
                         Patterns::Selection(
-                          "sphere|cylinder|cube|disk|rectangle|square"),
+                          "sphere|cylinder|cube|disk|rectangle|square|"
+                          "ellipsoid|ellipse"),
                         "Shape of the sample: sphere, cylinder (axis along "
                         "the compression direction) or cube; in 2D the "
                         "cross-sections disk, rectangle, square (the 3D names "
-                        "are accepted as synonyms).");
+                        "are accepted as synonyms). Fluid model only: "
+                        "ellipsoid (ellipse in 2D), semi-axes Radius "
+                        "sideways and Height / 2 along z (a drop relaxing "
+                        "under surface tension).");
       prm.declare_entry("Radius",
                         "110e-6",
                         Patterns::Double(0),
@@ -86,10 +90,12 @@ namespace Spheroid
     {
       prm.enter_subsection("Geometry");
       const std::string s       = prm.get("Shape");
-      shape                     = (s == "sphere" || s == "disk") ?
-                                    Shape::sphere :
-                                    ((s == "cylinder" || s == "rectangle") ? Shape::cylinder :
-                                                                             Shape::cube);
+      shape = (s == "sphere" || s == "disk") ?
+                Shape::sphere :
+                ((s == "cylinder" || s == "rectangle") ?
+                   Shape::cylinder :
+                   ((s == "ellipsoid" || s == "ellipse") ? Shape::ellipsoid :
+                                                           Shape::cube));
       const std::string sym     = prm.get("Symmetry");
       symmetry                  = (sym == "full" ? Symmetry::full :
                                                    (sym == "octant" ? Symmetry::octant :
@@ -379,6 +385,15 @@ namespace Spheroid
     {
       if (shape == Shape::sphere)
         return x.norm() - radius;
+      if (shape == Shape::ellipsoid)
+        {
+          // (rho - 1) times the smaller semi-axis, rho^2 = (r/a)^2 + (z/c)^2:
+          // the exact surface, and a gradient near it between 1 and the
+          // ratio of the semi-axes.
+          Point<dim> scaled = x / radius;
+          scaled[dim - 1]   = x[dim - 1] / (0.5 * height);
+          return (scaled.norm() - 1) * std::min(radius, 0.5 * height);
+        }
       // Cylinder (3D): radial and axial distances; box: the largest of the
       // distances to the face planes.  Exact inside and near the faces.
       const double axial = std::abs(x[dim - 1]) - 0.5 * height;

@@ -173,6 +173,7 @@ namespace Spheroid
         point_history = history.get_data(cell);
 
       const unsigned int n_nodes = scratch.node_dofs.size();
+      const double weight_density = context.physics.buoyant_weight_density();
       for (const unsigned int q : scratch.fe_values.quadrature_point_indices())
         {
           const Point<dim> &X = scratch.fe_values.quadrature_point(q);
@@ -203,6 +204,12 @@ namespace Spheroid
           const double                  JxW =
             scratch.fe_values.JxW(q) * context.geometry.measure_weight(X);
           copy.measures.volume += J * JxW;
+          // Gravity, a dead load per reference volume (rho_0 dV_0 = rho dv).
+          if (weight_density != 0)
+            for (unsigned int I = 0; I < n_nodes; ++I)
+              copy.cell_rhs(scratch.node_dofs[I][dim - 1]) -=
+                weight_density *
+                scratch.fe_values.shape_value(scratch.node_dofs[I][0], q) * JxW;
 
           for (unsigned int I = 0; I < n_nodes; ++I)
             {
@@ -363,6 +370,9 @@ namespace Spheroid
                           -plate.side * response.traction[dim - 1] * JxW;
                         copy.measures.contact_area += JxW;
                       }
+                    else
+                      copy.measures.lower_force +=
+                        -plate.side * response.traction[dim - 1] * JxW;
                     for (const unsigned int i : scratch.face_dofs)
                       {
                         const unsigned int ci = scratch.components[i];
@@ -408,6 +418,7 @@ namespace Spheroid
       auto copier = [&](const CopyData &copy) {
         measures.valid &= copy.measures.valid;
         measures.force += copy.measures.force;
+        measures.lower_force += copy.measures.lower_force;
         measures.contact_area += copy.measures.contact_area;
         measures.volume += copy.measures.volume;
         measures.max_penetration =
@@ -442,6 +453,7 @@ namespace Spheroid
       const MPI_Comm comm = context.mpi_communicator;
       measures.valid  = Utilities::MPI::min(measures.valid ? 1 : 0, comm) == 1;
       measures.force  = Utilities::MPI::sum(measures.force, comm);
+      measures.lower_force = Utilities::MPI::sum(measures.lower_force, comm);
       measures.volume = Utilities::MPI::sum(measures.volume, comm);
       measures.contact_area = Utilities::MPI::sum(measures.contact_area, comm);
       measures.max_penetration =

@@ -240,7 +240,10 @@ namespace Spheroid
           // The whole sample floats between frictionless plates: remove the
           // rigid motions by constraints that the symmetric solution
           // satisfies anyway: no horizontal motion on the axis, no vertical
-          // motion of the centre, no rotation about the axis.
+          // motion of the centre, no rotation about the axis.  A sample
+          // with a net weight is not symmetric: it rests on a plate, whose
+          // contact holds it vertically, and its centre is left free.
+          const bool hold_centre = !context.physics.has_net_weight();
           const double tolerance = 1e-8 * context.geometry.radius;
           unsigned int n_rigid   = 0;
           for (unsigned int c = 0; c < dim; ++c)
@@ -263,7 +266,7 @@ namespace Spheroid
                   const bool on_x_axis = (dim == 3) && x[0] > tolerance &&
                                          std::abs(x[1]) < tolerance &&
                                          std::abs(x[dim - 1]) < tolerance;
-                  if ((c < dim - 1 && on_axis) || (c == dim - 1 && at_centre) ||
+                  if ((c < dim - 1 && on_axis) || (c == dim - 1 && at_centre && hold_centre) ||
                       (c == 1 && on_x_axis))
                     {
                       constrain_component(dof);
@@ -522,6 +525,11 @@ namespace Spheroid
       const Geometry::SampleGeometry<dim> &geometry = context.geometry;
       statistics.add_value("height", current_height());
       statistics.add_value("force", measures.force * geometry.force_factor());
+      // With octant symmetry the lower plate is the upper one's mirror.
+      statistics.add_value("lower_plate_force",
+                           (geometry.is_reduced() ? measures.force :
+                                                    measures.lower_force) *
+                             geometry.force_factor());
       statistics.add_value("volume",
                            measures.volume * geometry.volume_factor());
       statistics.add_value("volume_change",

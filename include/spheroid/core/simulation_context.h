@@ -7,6 +7,7 @@
 
 #include <spheroid/contact/plate_contact.h>
 #include <spheroid/core/material_parameters.h>
+#include <spheroid/core/physics_parameters.h>
 #include <spheroid/core/run_parameters.h>
 #include <spheroid/geometry/sample_geometry.h>
 #include <spheroid/io/field_output.h>
@@ -25,6 +26,7 @@ namespace Spheroid
     MPI_Comm                                           mpi_communicator;
     const RunParameters                               &run;
     const MaterialParameters                          &material;
+    const PhysicsParameters                           &physics;
     const Loading::LoadingSchedule                    &schedule;
     const Geometry::SampleGeometry<dim>               &geometry;
     const Contact::ContactParameters                  &contact;

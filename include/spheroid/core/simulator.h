@@ -75,6 +75,7 @@ namespace Spheroid
 
     RunParameters                 run_parameters;
     MaterialParameters            material;
+    PhysicsParameters             physics;
     Loading::LoadingSchedule      schedule;
     Geometry::SampleGeometry<dim> geometry;
     Contact::ContactParameters    contact;

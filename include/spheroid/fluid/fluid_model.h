@@ -38,6 +38,7 @@ namespace Spheroid
       double       ambient_viscosity      = 1e-2;
       double       interface_thickness    = 1;
       unsigned int max_contact_iterations = 12;
+      double       max_interface_courant  = 1;
       std::string  direct_solver          = "Amesos_Mumps";
     };
 
@@ -49,6 +50,9 @@ namespace Spheroid
       /// Upper plate on the ambient medium in its region (the reaction of
       /// the forcing), computed part [N].
       double       ambient_force   = 0;
+      /// The same two on the lower plate [N].
+      double       lower_force         = 0;
+      double       lower_ambient_force = 0;
       unsigned int active_points   = 0; ///< sample points pushed by a plate
       unsigned int switched_points = 0; ///< changed since the last iterate
     };
@@ -133,14 +137,23 @@ namespace Spheroid
       bool
       is_cut(const typename dealii::DoFHandler<dim>::active_cell_iterator
                &scalar_cell) const;
+      /// The plates on the sample's surface (its quadrature in @p cell).
       void
       add_surface_contact(
         const typename dealii::DoFHandler<dim>::active_cell_iterator &cell,
-        dealii::NonMatching::DiscreteQuadratureGenerator<dim>
-                                   &surface_generator,
+        const dealii::NonMatching::ImmersedSurfaceQuadrature<dim>
+                                   &surface_quadrature,
         dealii::FullMatrix<double> &cell_matrix,
         dealii::Vector<double>     &cell_rhs,
         const Vector               &previous_iterate);
+      /// Surface tension on the sample's surface (Physics/Surface tension).
+      void
+      add_surface_tension(
+        const typename dealii::DoFHandler<dim>::active_cell_iterator &cell,
+        const dealii::NonMatching::ImmersedSurfaceQuadrature<dim>
+                                   &surface_quadrature,
+        dealii::FullMatrix<double> &cell_matrix,
+        dealii::Vector<double>     &cell_rhs) const;
       // Transport and the local updates (fluid_transport.cc)
       /// The transport matrix for @p velocity_field and the right-hand sides
       /// of the fields @p sources (at t_n), in one pass over the cells.
@@ -162,13 +175,22 @@ namespace Spheroid
       restore_volume(Vector &level_set);
       void
       keep_out_of_plates(Vector &level_set) const;
+      /// Lowest and highest coordinate @p direction of the sample.
       std::pair<double, double>
-      interface_extent(const Vector &level_set) const;
+      interface_extent(const Vector      &level_set,
+                       const unsigned int direction = dim - 1) const;
+      /// Largest |u| dt / h over the cells the sample's surface cuts.
+      double
+      interface_courant_number(const Vector &velocity_field) const;
       /// Smallest and largest eigenvalue of A1 and B at nodes inside.
       std::pair<double, double>
       tensor_eigenvalue_range(const ScalarFields &f) const;
       std::vector<double>
       cell_von_mises_stress() const;
+      /// Mean pressure of the sample clear of its smoothed surface (phi <=
+      /// -eps) and the largest speed at its quadrature points (phi < 0).
+      std::pair<double, double>
+      sample_pressure_and_speed() const;
 
       SimulationContext<dim> context;
       FluidSolverParameters  parameters;

@@ -17,7 +17,8 @@ namespace Spheroid
     {
       sphere,   ///< 2D: disk
       cylinder, ///< 2D: rectangle
-      cube      ///< 2D: square
+      cube,     ///< 2D: square
+      ellipsoid ///< of revolution about z (2D: ellipse); the fluid only
     };
 
     enum class Symmetry
@@ -101,6 +102,13 @@ namespace Spheroid
       /// coordinate of the computed part.
       double
       height_from_extent(const double lowest, const double highest) const;
+      /// Width along x_0 of the whole sample from the extent of the computed
+      /// part (which may end at the symmetry plane or the axis x_0 = 0).
+      double
+      width_from_extent(const double lowest, const double highest) const
+      {
+        return has_symmetry_plane(0) ? 2 * highest : highest - lowest;
+      }
 
       /// True if only the half x_(dim-1) >= 0 is computed (octant symmetry),
       /// so the lower plate is the mirror image of the upper one.

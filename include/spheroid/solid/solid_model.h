@@ -63,6 +63,7 @@ namespace Spheroid
     struct StateMeasures
     {
       double force           = 0;    ///< on the upper plate, computed part [N]
+      double lower_force     = 0;    ///< on the lower plate, computed part [N]
       double max_penetration = 0;    ///< [m]
       double contact_area    = 0;    ///< reference area in contact [m^2]
       double volume          = 0;    ///< computed part [m^3]
