@@ -178,7 +178,12 @@ def assess(model, name, parameters, table, status, log_text, end_time,
         volumes = table.get("volume", [])
         drift = max(abs(v / volumes[0] - 1) for v in volumes) \
             if volumes else float("nan")
-    cut = len(re.findall(r"cutting the step", log_text))
+    cut_causes = {}
+    for cause in re.findall(r"failed \((.*)\); cutting the step", log_text):
+        # One entry per kind: the numbers in a cause vary from step to step.
+        kind = re.sub(r"[-+]?\d[\d.e+-]*", "N", cause)
+        cut_causes[kind] = cut_causes.get(kind, 0) + 1
+    cut = sum(cut_causes.values())
     problems = []
     if not finished:
         problems.append("did not finish: " + failure_cause(log_text, status))
@@ -205,6 +210,9 @@ def assess(model, name, parameters, table, status, log_text, end_time,
         "physical": "yes" if not problems else "no",
         "steps": len(steps),
         "cut steps": cut,
+        "why steps were cut": "; ".join(f"{n} x {kind}" for kind, n in
+                                        sorted(cut_causes.items(),
+                                               key=lambda item: -item[1])),
         "smallest step [s]": min(steps) if steps else float("nan"),
         "Newton iterations": sum(table.get("nonlinear_iterations", [])),
         "largest Newton iterations": max(

@@ -30,6 +30,14 @@ namespace Spheroid
                       "Surface tension gamma of the sample's free surface "
                       "[N/m], fluid model only; 0 switches it off (the "
                       "paper).");
+    prm.declare_entry("Inertia",
+                      "false",
+                      Bool(),
+                      "Fluid model only: whether the flow has inertia, "
+                      "rho (du/dt + u . grad u) with rho the sample's or the "
+                      "ambient medium's density (semi-implicit: the "
+                      "convecting velocity is the last step's); false is "
+                      "creeping (Stokes) flow, the paper's.");
     prm.leave_subsection();
   }
 
@@ -43,6 +51,7 @@ namespace Spheroid
     sample_density  = prm.get_double("Sample density");
     ambient_density = prm.get_double("Ambient density");
     surface_tension = prm.get_double("Surface tension");
+    inertia         = prm.get_bool("Inertia");
     prm.leave_subsection();
   }
 } // namespace Spheroid

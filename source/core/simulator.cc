@@ -134,6 +134,10 @@ namespace Spheroid
                 ExcMessage("Physics/Surface tension: the solid model has no "
                            "surface tension; set it to 0 or use Model = "
                            "fluid."));
+    AssertThrow(!physics.inertia || run_parameters.model == "fluid",
+                ExcMessage("Physics/Inertia: the solid model is "
+                           "quasi-static; set it to false or use Model = "
+                           "fluid."));
     AssertThrow(geometry.shape != Geometry::Shape::ellipsoid ||
                   run_parameters.model == "fluid",
                 ExcMessage("Geometry/Shape = ellipsoid: the solid model "
@@ -146,11 +150,23 @@ namespace Spheroid
                                "is not symmetric about its mid-plane; use "
                                "Geometry/Symmetry = axisymmetric or full "
                                "instead of octant."));
-        AssertThrow(schedule.release != Loading::Release::instantaneous,
+        // The fluid's sample sinks through the ambient medium instead, if
+        // inertia gives the flow a frame: with creeping flow and only open
+        // (traction-free) box faces left, the whole box may move.
+        AssertThrow(schedule.release != Loading::Release::instantaneous ||
+                      run_parameters.model == "fluid",
                     ExcMessage("Physics/Gravity: with Loading/Release = "
                                "instantaneous no plate is left to carry the "
-                               "sample's weight; use slow or none, or equal "
-                               "densities."));
+                               "solid sample's weight; use slow or none, or "
+                               "equal densities."));
+        AssertThrow(schedule.release != Loading::Release::instantaneous ||
+                      physics.inertia,
+                    ExcMessage("Physics/Gravity: with Loading/Release = "
+                               "instantaneous and creeping flow nothing "
+                               "holds the box's content once the plates are "
+                               "gone (its faces are open); set "
+                               "Physics/Inertia = true, use slow or none, or "
+                               "equal densities."));
       }
   }
 

@@ -75,7 +75,7 @@ namespace Spheroid
       const bool axisymmetric = context.geometry.is_axisymmetric();
       ScalarValuesAtPoints<dim>   scalars(n_q, axisymmetric);
       const std::vector<double>  &level_set = scalars.level_set;
-      std::vector<Tensor<1, dim>> v_now(n_q), v_before(n_q);
+      std::vector<Tensor<1, dim>> v_now(n_q), v_before(n_q), v_old(n_q);
       // The velocity shape functions of node I are N_I e_a, with local
       // indices node_dofs[I][a]: the kernel works on node pairs.
       const unsigned int n_nodes = flow_fe.base_element(0).n_dofs_per_cell();
@@ -97,6 +97,9 @@ namespace Spheroid
       const FluidModuli &moduli = law.moduli();
       const double weight_density = context.physics.buoyant_weight_density();
       const double surface_tension = context.physics.surface_tension;
+      const bool   inertia         = context.physics.inertia;
+      const double rho_s           = context.physics.sample_density;
+      const double rho_a           = context.physics.ambient_density;
       const bool         sticking =
         (context.contact.friction == Contact::Friction::sticking);
 
@@ -120,6 +123,9 @@ namespace Spheroid
             flow_values[velocity].get_function_values(flow_solution, v_now);
             flow_values[velocity].get_function_values(previous_iterate,
                                                       v_before);
+            if (inertia)
+              flow_values[velocity].get_function_values(old_flow_solution,
+                                                        v_old);
 
             cell_matrix = 0;
             cell_rhs    = 0;
@@ -195,11 +201,19 @@ namespace Spheroid
                 //   2 eta hI hJ + 2 H Q_thth hI hJ, coupling -psi hI,
                 // and the right-hand side -H tau_thth hI.
                 const double hoop_hoop = 2 * (eta + H * Q_hoop) * JxW;
+                // Inertia, rho ((u - u_n) / dt + u_n . grad u): per node pair
+                // rho N_I (N_J / dt + u_n . g_J) on each component, and
+                // rho u_n / dt N_I on the right.
+                const double rho = H * rho_s + (1 - H) * rho_a;
                 for (unsigned int I = 0; I < n_nodes; ++I)
                   {
                     for (unsigned int a = 0; a < dim; ++a)
                       cell_rhs(node_dofs[I][a]) +=
                         (-H * tau_g[I][a] + P_vp[a] * N[I]) * JxW;
+                    if (inertia)
+                      for (unsigned int a = 0; a < dim; ++a)
+                        cell_rhs(node_dofs[I][a]) +=
+                          rho * v_old[q][a] / step_length * N[I] * JxW;
                     // Gravity on the sample, less the buoyancy (the ambient
                     // medium's hydrostatic pressure is left out of p).
                     if (weight_density != 0)
@@ -224,7 +238,11 @@ namespace Spheroid
                       }
                     for (unsigned int J = 0; J < n_nodes; ++J)
                       {
-                        const double viscous = eta * (g[I] * g[J]);
+                        const double viscous =
+                          eta * (g[I] * g[J]) +
+                          (inertia ? rho * N[I] *
+                                       (N[J] / step_length + v_old[q] * g[J]) :
+                                     0.);
                         const double elastic = H * (Qg[J] * g[I]);
                         const double mass    = N[I] * N[J];
                         for (unsigned int a = 0; a < dim; ++a)
@@ -499,8 +517,8 @@ namespace Spheroid
 
 
     template <int dim>
-    std::pair<double, double>
-    FluidModel<dim>::sample_pressure_and_speed() const
+    SampleFlowMeasures
+    FluidModel<dim>::sample_flow_measures() const
     {
       const FEValuesExtractors::Vector velocity(0);
       const FEValuesExtractors::Scalar pressure(dim);
@@ -518,6 +536,7 @@ namespace Spheroid
       std::vector<Tensor<1, dim>>      velocities(n_q);
       const double                     eps = smoothing_width();
       double pressure_integral = 0, measure = 0, speed = 0;
+      double velocity_integral = 0, volume = 0;
       for (const auto &cell : flow_dof_handler.active_cell_iterators())
         if (cell->is_locally_owned())
           {
@@ -538,15 +557,25 @@ namespace Spheroid
                 pressure_integral += inside * pressures[q] * JxW;
                 measure += inside * JxW;
                 if (level_set[q] < 0)
-                  speed = std::max(speed, velocities[q].norm());
+                  {
+                    speed = std::max(speed, velocities[q].norm());
+                    velocity_integral += velocities[q][dim - 1] * JxW;
+                    volume += JxW;
+                  }
               }
           }
       const MPI_Comm comm = context.mpi_communicator;
       measure             = Utilities::MPI::sum(measure, comm);
-      return {measure > 0 ?
-                Utilities::MPI::sum(pressure_integral, comm) / measure :
-                0.,
-              Utilities::MPI::max(speed, comm)};
+      volume              = Utilities::MPI::sum(volume, comm);
+      SampleFlowMeasures result;
+      if (measure > 0)
+        result.mean_pressure =
+          Utilities::MPI::sum(pressure_integral, comm) / measure;
+      if (volume > 0)
+        result.mean_vertical_velocity =
+          Utilities::MPI::sum(velocity_integral, comm) / volume;
+      result.largest_speed = Utilities::MPI::max(speed, comm);
+      return result;
     }
 
 

@@ -443,9 +443,10 @@ namespace Spheroid
       // The sample's mean pressure (a drop at rest: the capillary pressure
       // jump, the ambient medium being at p = 0 on the open boundary) and
       // its largest speed (a drop at rest: the spurious currents).
-      const auto [mean_pressure, largest_speed] = sample_pressure_and_speed();
-      statistics.add_value("mean_sample_pressure", mean_pressure);
-      statistics.add_value("max_sample_speed", largest_speed);
+      const SampleFlowMeasures flow = sample_flow_measures();
+      statistics.add_value("mean_sample_pressure", flow.mean_pressure);
+      statistics.add_value("max_sample_speed", flow.largest_speed);
+      statistics.add_value("sample_velocity", flow.mean_vertical_velocity);
       statistics.add_value("dofs", flow_dof_handler.n_dofs());
     }
 

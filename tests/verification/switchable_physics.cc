@@ -9,7 +9,11 @@
 //   sphere);
 // - surface tension on a drop at rest (no plates) gives the Laplace
 //   pressure jump, gamma / R for a disk in planar flow and 2 gamma / R for
-//   an axisymmetric sphere; the spurious currents are printed.
+//   an axisymmetric sphere (the spurious currents are printed), and a
+//   slightly prolate Newtonian drop relaxes at the rate of Taylor and
+//   Rallison;
+// - inertia at the paper's Reynolds number changes nothing; a dense drop
+//   released from rest starts with its added-mass acceleration.
 
 #include "verification_tools.h"
 
@@ -174,6 +178,95 @@ namespace
                          bound);
   }
 
+  /// Inertia at the paper's Reynolds number (about 1e-10) against
+  /// creeping flow.
+  void
+  check_negligible_inertia()
+  {
+    deallog << "fluid, inertia at Re 1e-10" << std::endl;
+    const auto off = Testing::run_scene(fluid_sphere + short_compression +
+                                        "set Output directory = fluid-off\n");
+    const auto on  = Testing::run_scene(fluid_sphere + short_compression + R"(
+        subsection Physics
+          set Inertia = true
+        end
+      )" + "set Output directory = fluid-inertia\n");
+    Testing::check_below("max |force on - force off| / peak force",
+                         Testing::max_difference(on.column("force"),
+                                                 off.column("force"),
+                                                 largest(off.column("force"))),
+                         1e-6);
+  }
+
+  /// A drop twice as dense as a water-like medium, released from rest
+  /// without plates: with inertia it starts with the acceleration of a
+  /// sphere with its added mass, g (rho_s - rho_a) / (rho_s + rho_a / 2),
+  /// while the step (1e-4 s) is short against the viscous time
+  /// rho R^2 / eta = 1e-2 s (the viscous drag, growing with the boundary
+  /// layer sqrt(eta t / rho) = R / 10 after one step, takes 10 % off).  Creeping flow would have it at the Stokes
+  /// settling speed at once, 2/3 (rho_s - rho_a) g R^2 / eta (1 + l) /
+  /// (2 + 3 l) = 0.026 m/s unbounded (l = 1 the viscosity ratio), and
+  /// without plates it has nothing to settle against (the program refuses
+  /// that scene).
+  void
+  check_inertial_start(const double bound)
+  {
+    deallog << "fluid drop released from rest, with inertia" << std::endl;
+    const auto result = Testing::run_scene(R"(
+      set Model = fluid
+      set Dimension = 2
+      set Output directory = drop-inertial
+      subsection Geometry
+        set Shape = sphere
+        set Radius = 100e-6
+        set Symmetry = axisymmetric
+        set Global refinement = 2
+        set Box width = 3
+        set Box margin = 2
+      end
+      subsection Fluid solver
+        set Ambient viscosity = 1e-3
+      end
+      subsection Material
+        set Young's modulus = 3e3
+        set Alpha = 0
+        set Relaxation time = 1e-6
+      end
+      subsection Physics
+        set Gravity = 9.81
+        set Sample density = 2000
+        set Ambient density = 1000
+        set Inertia = true
+      end
+      subsection Time stepping
+        set Time step = 1e-4
+      end
+      subsection Output
+        set Write fields = false
+      end
+    )" + no_plates + R"(
+      subsection Loading
+        set End time = 3e-4
+      end
+    )");
+    const double acceleration = 9.81 * 1000 / (2000 + 500);
+    const double stokes_speed =
+      2. / 3 * 1000 * 9.81 * 1e-8 / 1e-3 * 2. / 5;
+    const std::vector<double> &t = result.column("time");
+    const std::vector<double> &u = result.column("sample_velocity");
+    for (unsigned int i = 1; i < t.size(); ++i)
+      std::cout << "  t = " << t[i] << " s: sample velocity " << u[i]
+                << " m/s, added-mass estimate " << -acceleration * t[i]
+                << std::endl;
+    Testing::check_below("|velocity / (added-mass acceleration t) - 1| "
+                         "after the first step",
+                         std::abs(u[1] / (-acceleration * t[1]) - 1),
+                         bound);
+    deallog << "far below the Stokes settling speed: "
+            << (std::abs(u[1]) < 0.1 * stokes_speed ? "yes" : "no")
+            << std::endl;
+  }
+
   /// A slightly prolate Newtonian drop in a medium of the same viscosity
   /// eta, relaxing to a sphere under surface tension gamma: its deformation
   /// D = (H - W) / (H + W) decays as exp(-t / t_D) with
@@ -294,4 +387,6 @@ main(int argc, char **argv)
                     2e-3 / R,
                     2e-2);
   check_relaxing_drop(7e-2);
+  check_negligible_inertia();
+  check_inertial_start(0.15);
 }

@@ -57,6 +57,14 @@ namespace Spheroid
       unsigned int switched_points = 0; ///< changed since the last iterate
     };
 
+    /// The flow inside the sample.
+    struct SampleFlowMeasures
+    {
+      double mean_pressure          = 0; ///< [Pa]
+      double largest_speed          = 0; ///< [m/s]
+      double mean_vertical_velocity = 0; ///< [m/s]
+    };
+
     /**
      * The Eulerian viscoelastic fluid with a free surface (FluidLaw) on a
      * fixed box around the sample.
@@ -188,9 +196,10 @@ namespace Spheroid
       std::vector<double>
       cell_von_mises_stress() const;
       /// Mean pressure of the sample clear of its smoothed surface (phi <=
-      /// -eps) and the largest speed at its quadrature points (phi < 0).
-      std::pair<double, double>
-      sample_pressure_and_speed() const;
+      /// -eps), its largest speed and its mean vertical velocity (both over
+      /// phi < 0).
+      SampleFlowMeasures
+      sample_flow_measures() const;
 
       SimulationContext<dim> context;
       FluidSolverParameters  parameters;
