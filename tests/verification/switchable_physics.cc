@@ -178,6 +178,58 @@ namespace
                          bound);
   }
 
+  /// Friction: a bonded (sticking) incompressible elastic disc is stiffer
+  /// in compression than a frictionless one by about 1 + 2 S^2, S the ratio
+  /// of loaded to free surface, R / (2 H) (Gent and Lindley 1959; an
+  /// approximation that thin-layer theory confirms for large S).
+  void
+  check_friction(const double bound)
+  {
+    deallog << "solid disc, sticking against frictionless" << std::endl;
+    const std::string disc = R"(
+      set Model = solid
+      set Dimension = 2
+      subsection Geometry
+        set Shape = cylinder
+        set Radius = 100e-6
+        set Height = 50e-6
+        set Symmetry = axisymmetric
+        set Global refinement = 2
+      end
+      subsection Material
+        set Alpha = 1
+      end
+      subsection Loading
+        set Plate speed = 0.25e-6
+        set Compression time = 1
+        set Hold time = 1
+        set Release = none
+        set End time = 1
+      end
+      subsection Output
+        set Write fields = false
+      end
+    )";
+    const auto frictionless =
+      Testing::run_scene(disc + "set Output directory = disc-frictionless\n");
+    const auto sticking = Testing::run_scene(disc + R"(
+        subsection Contact
+          set Friction = sticking
+        end
+      )" + "set Output directory = disc-sticking\n");
+    const double shape_factor = 100e-6 / (2 * 50e-6);
+    const double ratio =
+      sticking.column("force").back() / frictionless.column("force").back();
+    std::cout << "  sticking / frictionless force " << ratio
+              << ", 1 + 2 S^2 = " << 1 + 2 * shape_factor * shape_factor
+              << std::endl;
+    Testing::check_below("|ratio / (1 + 2 S^2) - 1|",
+                         std::abs(ratio /
+                                    (1 + 2 * shape_factor * shape_factor) -
+                                  1),
+                         bound);
+  }
+
   /// Inertia at the paper's Reynolds number (about 1e-10) against
   /// creeping flow.
   void
@@ -389,4 +441,5 @@ main(int argc, char **argv)
   check_relaxing_drop(7e-2);
   check_negligible_inertia();
   check_inertial_start(0.15);
+  check_friction(5e-2);
 }
