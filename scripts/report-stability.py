@@ -241,12 +241,23 @@ def run_case(model, name, args):
     run_dir = os.path.join(args.out, "runs", f"{model}-{slug}")
     os.makedirs(run_dir, exist_ok=True)
     statistics = os.path.join(run_dir, "statistics.csv")
+    log_path = os.path.join(run_dir, "screen.log")
+    if args.reuse and os.path.exists(log_path):
+        # The page again from the runs already there.
+        with open(log_path) as log:
+            log_text = log.read()
+        table = read_statistics(statistics)
+        finished = "Summary:" in log_text
+        return assess(model, name, parameters, table, 0 if finished else 1,
+                      log_text, end_time,
+                      (table.get("wall_time") or [float("nan")])[-1],
+                      2 * radius)
     if os.path.exists(statistics):
         os.remove(statistics)
     prm = os.path.join(run_dir, "scene.prm")
     with open(prm, "w") as f:
         f.write(text + "\n# Added by scripts/report-stability.py\n"
-                f"set Output directory = {run_dir}\n" + added)
+                f"set Output directory = {run_dir}\n" + added + args.extra_text)
     print(f"running {model} {name}", flush=True)
     start = time.time()
     with open(os.path.join(run_dir, "screen.log"), "w") as log:
@@ -277,7 +288,8 @@ def draw_map(rows, models, cases, path):
                 labels[-1].append("n/a")
             elif r["physical"] == "no":
                 grid[-1].append(codes["failed"])
-                labels[-1].append("failed")
+                labels[-1].append("stopped" if r["finished"] == "no" else
+                                  "unphysical")
             elif r["cut steps"] > 0:
                 grid[-1].append(codes["cut"])
                 labels[-1].append(f"{r['cut steps']} cut")
@@ -323,6 +335,8 @@ def write_page(rows, models, cases, args):
     scenes = "".join(
         f"<li>{html.escape(m)}: {html.escape(os.path.relpath(SCENES[m], ROOT))}"
         "</li>" for m in models)
+    extra = (f"<p>Appended to every scene:</p><pre>"
+             f"{html.escape(args.extra_text)}</pre>" if args.extra_text else "")
     page = f"""<!DOCTYPE html>
 <html><head><meta charset="utf-8"><title>spheroid: stability map</title>
 <style>body{{font-family:sans-serif;max-width:80em;margin:auto}}
@@ -336,9 +350,10 @@ the height at 3 um/s, hold {HOLD_TIME:g} s, slow release, time step 0.5 s)
 in what its name says; the meshes are coarse (Global refinement
 {args.refinement}): the map asks whether a run gets through and stays
 physical, not how accurate it is (see the work-precision report for that).
-Green: finished and physical; orange: the same, with cut steps; red: failed
-or unphysical; grey: does not apply.</p>
+Green: finished and physical; orange: the same, with cut steps; red:
+stopped or unphysical; grey: does not apply.</p>
 <p>Scenes:</p><ul>{scenes}</ul>
+{extra}
 <img src="map.png" alt="stability map">
 <h2>Failures and their causes</h2>
 <ul>{failure_list}</ul>
@@ -359,6 +374,12 @@ def main():
                         + ", ".join(CASES))
     parser.add_argument("--refinement", type=int, default=1,
                         help="Geometry/Global refinement of every run")
+    parser.add_argument("--extra", metavar="FILE.prm",
+                        help="entries appended to every run's scene (e.g. "
+                        "a smaller Fluid solver/Ambient viscosity)")
+    parser.add_argument("--reuse", action="store_true",
+                        help="write the page from the runs already in OUT "
+                        "(after an interrupted map, or to redraw it)")
     parser.add_argument("--jobs", type=int, default=2,
                         help="runs at the same time")
     parser.add_argument("--out", default=os.path.join(ROOT, "output",
@@ -380,6 +401,13 @@ def main():
     if not os.access(args.spheroid, os.X_OK):
         raise ReportError(f"{args.spheroid} is not built (run "
                           "scripts/run-tests.sh or cmake and make first)")
+    args.extra_text = ""
+    if args.extra:
+        try:
+            with open(args.extra) as f:
+                args.extra_text = f.read()
+        except OSError:
+            raise ReportError(f"--extra: cannot read {args.extra}")
     os.makedirs(args.out, exist_ok=True)
     runs = [(m, c) for c in cases for m in models
             if not (m == "solid" and c.startswith("beta"))]
