@@ -15,15 +15,10 @@ import os
 import subprocess
 import sys
 
+from checks import check, finish
+
 spheroid, script, work = sys.argv[1:4]
 os.makedirs(work, exist_ok=True)
-failures = []
-
-
-def check(condition, what):
-    print(("ok:   " if condition else "FAIL: ") + what)
-    if not condition:
-        failures.append(what)
 
 
 scene = """set Dimension = 2
@@ -115,4 +110,4 @@ lines = [l for l in result.stderr.splitlines() if l.strip()]
 check(result.returncode != 0 and len(lines) == 1 and "line 3" in lines[0],
       "a truncated measured file stops with one line naming the line")
 
-sys.exit(1 if failures else 0)
+finish()

@@ -16,15 +16,10 @@ import stat
 import subprocess
 import sys
 
+from checks import check, finish
+
 spheroid, script, work = sys.argv[1:4]
 os.makedirs(work, exist_ok=True)
-failures = []
-
-
-def check(condition, what):
-    print(("ok:   " if condition else "FAIL: ") + what)
-    if not condition:
-        failures.append(what)
 
 
 def close(a, b, tolerance=1e-9):
@@ -104,5 +99,4 @@ lines = result.stderr.strip().splitlines()
 check(result.returncode != 0 and len(lines) == 1 and "nonsense" in lines[0],
       "an unknown case stops with one line: " + result.stderr.strip())
 
-print(f"{len(failures)} failure(s)")
-sys.exit(1 if failures else 0)
+finish()

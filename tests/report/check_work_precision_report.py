@@ -15,15 +15,10 @@ import os
 import subprocess
 import sys
 
+from checks import check, finish
+
 spheroid, script, work = sys.argv[1:4]
 os.makedirs(work, exist_ok=True)
-failures = []
-
-
-def check(condition, what):
-    print(("ok:   " if condition else "FAIL: ") + what)
-    if not condition:
-        failures.append(what)
 
 
 prm = os.path.join(work, "tiny.prm")
@@ -105,4 +100,5 @@ result = subprocess.run(common + ["--refinements", "1"], capture_output=True,
 lines = [l for l in result.stderr.splitlines() if l.strip()]
 check(result.returncode != 0 and len(lines) == 1 and "--refinements" in lines[0],
       "a ladder of one value stops with one line naming the option")
-sys.exit(1 if failures else 0)
+
+finish()

@@ -56,6 +56,15 @@ namespace
       end
     )";
 
+  // A drop far from the box's faces, on cells of R/16 (no plates).
+  const std::string free_drop = fluid_sphere + R"(
+      subsection Geometry
+        set Global refinement = 2
+        set Box width = 3
+        set Box margin = 2
+      end
+    )";
+
   // Paper loading for 6 s.
   const std::string short_compression = R"(
       subsection Loading
@@ -264,18 +273,8 @@ namespace
   check_inertial_start(const double bound)
   {
     deallog << "fluid drop released from rest, with inertia" << std::endl;
-    const auto result = Testing::run_scene(R"(
-      set Model = fluid
-      set Dimension = 2
+    const auto result = Testing::run_scene(free_drop + R"(
       set Output directory = drop-inertial
-      subsection Geometry
-        set Shape = sphere
-        set Radius = 100e-6
-        set Symmetry = axisymmetric
-        set Global refinement = 2
-        set Box width = 3
-        set Box margin = 2
-      end
       subsection Fluid solver
         set Ambient viscosity = 1e-3
       end
@@ -292,9 +291,6 @@ namespace
       end
       subsection Time stepping
         set Time step = 1e-4
-      end
-      subsection Output
-        set Write fields = false
       end
     )" + no_plates + R"(
       subsection Loading
@@ -333,21 +329,12 @@ namespace
     deallog << "axisymmetric Newtonian drop, relaxing" << std::endl;
     const double R = 100e-6, eta = 1, gamma = 1e-3;
     const double relaxation_time = 35. / 16 * eta * R / gamma;
-    const auto   result          = Testing::run_scene(R"(
-      set Model = fluid
-      set Dimension = 2
+    const auto   result          = Testing::run_scene(free_drop + R"(
       set Output directory = relaxing-drop
       subsection Geometry
         set Shape = ellipsoid
         set Radius = 95.35e-6
         set Height = 220e-6
-        set Symmetry = axisymmetric
-        set Global refinement = 2
-        set Box width = 3
-        set Box margin = 2
-      end
-      subsection Fluid solver
-        set Ambient viscosity = 1
       end
       subsection Material
         set Young's modulus = 3e3
@@ -360,9 +347,6 @@ namespace
       end
       subsection Time stepping
         set Time step = 0.01
-      end
-      subsection Output
-        set Write fields = false
       end
     )" + no_plates + R"(
       subsection Loading
@@ -411,21 +395,11 @@ main(int argc, char **argv)
   check_settling("solid", solid_cylinder, pi * R * R * 2 * R, 1e-6);
   check_settling("fluid", fluid_sphere, 4. / 3 * pi * R * R * R, 2e-2);
   check_static_drop("planar fluid disk",
-                    R"(
-      set Model = fluid
-      set Dimension = 2
+                    fluid_sphere + R"(
       subsection Geometry
         set Shape = disk
-        set Radius = 100e-6
         set Symmetry = octant
         set Global refinement = 2
-        set Box width = 2
-      end
-      subsection Fluid solver
-        set Ambient viscosity = 1
-      end
-      subsection Output
-        set Write fields = false
       end
     )",
                     1e-3 / R,
