@@ -36,7 +36,8 @@ import sys
 
 import matplotlib
 
-from report_tools import ROOT, interpolate, run_environment, software_version
+from report_tools import (ROOT, html_table, interpolate, run_environment,
+                          software_version)
 
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
@@ -259,18 +260,7 @@ def parameter(text, name, default):
 
 
 def write_html(out, rows, figures, scenes, measured_note, misfits):
-    def cell(v):
-        if isinstance(v, float):
-            return "n/a" if math.isnan(v) else f"{v:.4g}"
-        return html.escape(str(v))
-
-    keys = list(rows[0].keys())
-    table = "<table>\n<tr>" + "".join(f"<th>{html.escape(k)}</th>"
-                                      for k in keys) + "</tr>\n"
-    for row in rows:
-        table += "<tr>" + "".join(f"<td>{cell(row[k])}</td>"
-                                  for k in keys) + "</tr>\n"
-    table += "</table>\n"
+    table = html_table(rows, list(rows[0].keys()), missing="n/a")
     misfit_html = ""
     if misfits:
         misfit_html = "<h2>Misfit against the measured force</h2>\n<p>" + \

@@ -35,7 +35,7 @@ from concurrent.futures import ThreadPoolExecutor
 
 import matplotlib
 
-from report_tools import ROOT, run_environment, software_version
+from report_tools import ROOT, html_table, run_environment, software_version
 
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
@@ -318,15 +318,7 @@ def write_page(rows, models, cases, args):
         writer.writerows(rows)
     draw_map(rows, models, cases, os.path.join(args.out, "map.png"))
 
-    def cell(v):
-        if isinstance(v, float):
-            return "" if math.isnan(v) else f"{v:.4g}"
-        return html.escape(str(v))
-
-    table = "<table>\n<tr>" + "".join(
-        f"<th>{html.escape(k)}</th>" for k in keys) + "</tr>\n" + "".join(
-        "<tr>" + "".join(f"<td>{cell(r[k])}</td>" for k in keys) + "</tr>\n"
-        for r in rows) + "</table>\n"
+    table = html_table(rows, keys)
     failures = [r for r in rows if r["problems"]]
     failure_list = "".join(
         f"<li><b>{html.escape(r['model'])}, {html.escape(r['case'])}</b>: "

@@ -32,7 +32,8 @@ import sys
 
 import matplotlib
 
-from report_tools import ROOT, interpolate, run_environment, software_version
+from report_tools import (ROOT, html_table, interpolate, run_environment,
+                          software_version)
 
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
@@ -231,15 +232,7 @@ def main():
         writer.writeheader()
         writer.writerows(rows)
 
-    def cell(v):
-        if isinstance(v, float):
-            return "" if math.isnan(v) else f"{v:.4g}"
-        return html.escape(str(v))
-
-    table = "<table>\n<tr>" + "".join(f"<th>{html.escape(k)}</th>"
-                                      for k in keys) + "</tr>\n" + "".join(
-        "<tr>" + "".join(f"<td>{cell(r[k])}</td>" for k in keys) + "</tr>\n"
-        for r in rows) + "</table>\n"
+    table = html_table(rows, keys)
     version = software_version()
     page = f"""<!DOCTYPE html>
 <html><head><meta charset="utf-8"><title>spheroid: error against run time</title>

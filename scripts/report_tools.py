@@ -1,6 +1,8 @@
 """What the report scripts share: curves, the environment of a run, the
 software version."""
 
+import html
+import math
 import os
 import subprocess
 
@@ -40,3 +42,19 @@ def software_version():
     except OSError:
         described = ""
     return described or "unknown"
+
+
+def html_table(rows, keys, missing=""):
+    """An HTML table of the dicts @p rows, one column per key; floats with
+    four digits, NaN as @p missing."""
+    def cell(v):
+        if isinstance(v, float):
+            return missing if math.isnan(v) else f"{v:.4g}"
+        return html.escape(str(v))
+
+    return ("<table>\n<tr>" + "".join(f"<th>{html.escape(k)}</th>"
+                                       for k in keys) + "</tr>\n"
+            + "".join("<tr>" + "".join(f"<td>{cell(r[k])}</td>"
+                                       for k in keys) + "</tr>\n"
+                      for r in rows)
+            + "</table>\n")
