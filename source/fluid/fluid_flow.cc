@@ -93,14 +93,14 @@ namespace Spheroid
       std::vector<double>         hoop(n_nodes); // N_I / r, axisymmetric
       std::vector<Tensor<1, dim>> g(n_nodes), Qg(n_nodes), tau_g(n_nodes);
 
-      const double       eps    = smoothing_width();
-      const FluidModuli &moduli = law.moduli();
-      const double weight_density = context.physics.buoyant_weight_density();
+      const double       eps       = smoothing_width();
+      const FluidModuli &moduli    = law.moduli();
+      const double weight_density  = context.physics.buoyant_weight_density();
       const double surface_tension = context.physics.surface_tension;
       const bool   inertia         = context.physics.inertia;
       const double rho_s           = context.physics.sample_density;
       const double rho_a           = context.physics.ambient_density;
-      const bool         sticking =
+      const bool   sticking =
         (context.contact.friction == Contact::Friction::sticking);
 
       flow_matrix = 0;
@@ -315,8 +315,8 @@ namespace Spheroid
       // dt gamma int grad_Gamma u : grad_Gamma w ds to the matrix, which
       // lifts the explicit capillary step limit (dt below about
       // eta h / gamma).
-      TimerOutput::Scope scope(context.timer, "surface tension");
-      const FEValuesExtractors::Vector          velocity(0);
+      TimerOutput::Scope               scope(context.timer, "surface tension");
+      const FEValuesExtractors::Vector velocity(0);
       NonMatching::FEImmersedSurfaceValues<dim> values(
         mapping,
         flow_fe,
@@ -345,7 +345,8 @@ namespace Spheroid
           for (unsigned int i = 0; i < n_dofs; ++i)
             {
               // P : grad w = trace of the surface gradient (P P = P).
-              cell_rhs(i) -= gamma * (trace(surface_gradient[i]) + hoop[i]) * JxW;
+              cell_rhs(i) -=
+                gamma * (trace(surface_gradient[i]) + hoop[i]) * JxW;
               for (unsigned int j = 0; j < n_dofs; ++j)
                 cell_matrix(i, j) +=
                   step_length * gamma *

@@ -71,7 +71,7 @@ namespace Spheroid
       max_contact_iterations = prm.get_integer("Maximum contact iterations");
       max_interface_courant =
         prm.get_double("Maximum interface Courant number");
-      direct_solver          = prm.get("Direct solver");
+      direct_solver = prm.get("Direct solver");
       prm.leave_subsection();
     }
 
@@ -426,12 +426,12 @@ namespace Spheroid
       statistics.add_value("ambient_force",
                            geometry.force_factor() * measures.ambient_force);
       // With octant symmetry the lower plate is the upper one's mirror.
-      statistics.add_value(
-        "lower_plate_force",
-        geometry.force_factor() *
-          (geometry.is_reduced() ?
-             measures.force + measures.ambient_force :
-             measures.lower_force + measures.lower_ambient_force));
+      statistics.add_value("lower_plate_force",
+                           geometry.force_factor() *
+                             (geometry.is_reduced() ?
+                                measures.force + measures.ambient_force :
+                                measures.lower_force +
+                                  measures.lower_ambient_force));
       const auto [left, right] = interface_extent(fields.level_set, 0);
       statistics.add_value("width", geometry.width_from_extent(left, right));
       statistics.add_value("volume", geometry.volume_factor() * volume);

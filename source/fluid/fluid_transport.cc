@@ -516,7 +516,8 @@ namespace Spheroid
 
     template <int dim>
     double
-    FluidModel<dim>::interface_courant_number(const Vector &velocity_field) const
+    FluidModel<dim>::interface_courant_number(
+      const Vector &velocity_field) const
     {
       // The velocity at the vertices of the cells the zero level set cuts.
       const FEValuesExtractors::Vector velocity(0);

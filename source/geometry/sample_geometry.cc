@@ -90,12 +90,12 @@ namespace Spheroid
     {
       prm.enter_subsection("Geometry");
       const std::string s       = prm.get("Shape");
-      shape = (s == "sphere" || s == "disk") ?
-                Shape::sphere :
-                ((s == "cylinder" || s == "rectangle") ?
-                   Shape::cylinder :
-                   ((s == "ellipsoid" || s == "ellipse") ? Shape::ellipsoid :
-                                                           Shape::cube));
+      shape                     = (s == "sphere" || s == "disk") ?
+                                    Shape::sphere :
+                                    ((s == "cylinder" || s == "rectangle") ?
+                                       Shape::cylinder :
+                                       ((s == "ellipsoid" || s == "ellipse") ? Shape::ellipsoid :
+                                                                               Shape::cube));
       const std::string sym     = prm.get("Symmetry");
       symmetry                  = (sym == "full" ? Symmetry::full :
                                                    (sym == "octant" ? Symmetry::octant :

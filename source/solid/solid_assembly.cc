@@ -172,7 +172,7 @@ namespace Spheroid
       const std::vector<std::shared_ptr<const QuadraturePointHistory<dim>>>
         point_history = history.get_data(cell);
 
-      const unsigned int n_nodes = scratch.node_dofs.size();
+      const unsigned int n_nodes  = scratch.node_dofs.size();
       const double weight_density = context.physics.buoyant_weight_density();
       for (const unsigned int q : scratch.fe_values.quadrature_point_indices())
         {
@@ -451,10 +451,10 @@ namespace Spheroid
       system_rhs.compress(VectorOperation::add);
 
       const MPI_Comm comm = context.mpi_communicator;
-      measures.valid  = Utilities::MPI::min(measures.valid ? 1 : 0, comm) == 1;
-      measures.force  = Utilities::MPI::sum(measures.force, comm);
-      measures.lower_force = Utilities::MPI::sum(measures.lower_force, comm);
-      measures.volume = Utilities::MPI::sum(measures.volume, comm);
+      measures.valid = Utilities::MPI::min(measures.valid ? 1 : 0, comm) == 1;
+      measures.force = Utilities::MPI::sum(measures.force, comm);
+      measures.lower_force  = Utilities::MPI::sum(measures.lower_force, comm);
+      measures.volume       = Utilities::MPI::sum(measures.volume, comm);
       measures.contact_area = Utilities::MPI::sum(measures.contact_area, comm);
       measures.max_penetration =
         Utilities::MPI::max(measures.max_penetration, comm);

@@ -243,9 +243,9 @@ namespace Spheroid
           // motion of the centre, no rotation about the axis.  A sample
           // with a net weight is not symmetric: it rests on a plate, whose
           // contact holds it vertically, and its centre is left free.
-          const bool hold_centre = !context.physics.has_net_weight();
-          const double tolerance = 1e-8 * context.geometry.radius;
-          unsigned int n_rigid   = 0;
+          const bool   hold_centre = !context.physics.has_net_weight();
+          const double tolerance   = 1e-8 * context.geometry.radius;
+          unsigned int n_rigid     = 0;
           for (unsigned int c = 0; c < dim; ++c)
             {
               std::map<types::global_dof_index, Point<dim>> points;
@@ -266,7 +266,8 @@ namespace Spheroid
                   const bool on_x_axis = (dim == 3) && x[0] > tolerance &&
                                          std::abs(x[1]) < tolerance &&
                                          std::abs(x[dim - 1]) < tolerance;
-                  if ((c < dim - 1 && on_axis) || (c == dim - 1 && at_centre && hold_centre) ||
+                  if ((c < dim - 1 && on_axis) ||
+                      (c == dim - 1 && at_centre && hold_centre) ||
                       (c == 1 && on_x_axis))
                     {
                       constrain_component(dof);

@@ -105,17 +105,16 @@ namespace
   check_neutral_buoyancy(const std::string &name, const std::string &scene)
   {
     deallog << name << ", neutrally buoyant" << std::endl;
-    const auto off = Testing::run_scene(scene + short_compression +
-                                        "set Output directory = " + name +
-                                        "-off\n");
-    const auto on  = Testing::run_scene(scene + short_compression + R"(
+    const auto off = Testing::run_scene(
+      scene + short_compression + "set Output directory = " + name + "-off\n");
+    const auto on = Testing::run_scene(scene + short_compression + R"(
         subsection Physics
           set Gravity = 9.81
           set Sample density = 1050
           set Ambient density = 1050
         end
-      )" + "set Output directory = " +
-                                       name + "-neutral\n");
+      )" + "set Output directory = " + name +
+                                       "-neutral\n");
     Testing::check_below("max |force on - force off| / peak force",
                          Testing::max_difference(on.column("force"),
                                                  off.column("force"),
@@ -131,9 +130,8 @@ namespace
                  const double       weight_bound)
   {
     deallog << name << ", settling" << std::endl;
-    const double g = 90, rho_s = 2000, rho_a = 1000;
-    const auto   result =
-      Testing::run_scene(scene + plates_at_rest + R"(
+    const double               g = 90, rho_s = 2000, rho_a = 1000;
+    const auto                 result = Testing::run_scene(scene + plates_at_rest + R"(
         subsection Material
           set Relaxation time = 1
         end
@@ -142,16 +140,16 @@ namespace
           set Sample density = 2000
           set Ambient density = 1000
         end
-      )" + "set Output directory = " +
-                         name + "-settling\n");
-    const double weight = (rho_s - rho_a) * g * volume;
+      )" + "set Output directory = " + name +
+                                           "-settling\n");
+    const double               weight = (rho_s - rho_a) * g * volume;
     const std::vector<double> &lower  = result.column("lower_plate_force");
     const std::vector<double> &upper  = result.column("force");
     const std::vector<double> &height = result.column("height");
     std::cout << "  weight " << weight << " N, lower plate at the end "
               << lower.back() << " N, upper " << upper.back()
-              << " N, height change " << height.back() - height.front()
-              << " m" << std::endl;
+              << " N, height change " << height.back() - height.front() << " m"
+              << std::endl;
     Testing::check_below("|lower plate force / weight - 1| at the end",
                          std::abs(lower.back() / weight - 1),
                          weight_bound);
@@ -171,7 +169,7 @@ namespace
                     const double       bound)
   {
     deallog << name << ", static drop" << std::endl;
-    const auto result = Testing::run_scene(scene + no_plates + R"(
+    const auto   result   = Testing::run_scene(scene + no_plates + R"(
         subsection Physics
           set Surface tension = 1e-3
         end
@@ -219,9 +217,9 @@ namespace
         set Write fields = false
       end
     )";
-    const auto frictionless =
+    const auto        frictionless =
       Testing::run_scene(disc + "set Output directory = disc-frictionless\n");
-    const auto sticking = Testing::run_scene(disc + R"(
+    const auto   sticking = Testing::run_scene(disc + R"(
         subsection Contact
           set Friction = sticking
         end
@@ -233,9 +231,8 @@ namespace
               << ", 1 + 2 S^2 = " << 1 + 2 * shape_factor * shape_factor
               << std::endl;
     Testing::check_below("|ratio / (1 + 2 S^2) - 1|",
-                         std::abs(ratio /
-                                    (1 + 2 * shape_factor * shape_factor) -
-                                  1),
+                         std::abs(
+                           ratio / (1 + 2 * shape_factor * shape_factor) - 1),
                          bound);
   }
 
@@ -264,16 +261,16 @@ namespace
   /// sphere with its added mass, g (rho_s - rho_a) / (rho_s + rho_a / 2),
   /// while the step (1e-4 s) is short against the viscous time
   /// rho R^2 / eta = 1e-2 s (the viscous drag, growing with the boundary
-  /// layer sqrt(eta t / rho) = R / 10 after one step, takes 10 % off).  Creeping flow would have it at the Stokes
-  /// settling speed at once, 2/3 (rho_s - rho_a) g R^2 / eta (1 + l) /
-  /// (2 + 3 l) = 0.026 m/s unbounded (l = 1 the viscosity ratio), and
-  /// without plates it has nothing to settle against (the program refuses
-  /// that scene).
+  /// layer sqrt(eta t / rho) = R / 10 after one step, takes 10 % off). Creeping
+  /// flow would have it at the Stokes settling speed at once, 2/3 (rho_s -
+  /// rho_a) g R^2 / eta (1 + l) / (2 + 3 l) = 0.026 m/s unbounded (l = 1 the
+  /// viscosity ratio), and without plates it has nothing to settle against (the
+  /// program refuses that scene).
   void
   check_inertial_start(const double bound)
   {
     deallog << "fluid drop released from rest, with inertia" << std::endl;
-    const auto result = Testing::run_scene(free_drop + R"(
+    const auto   result = Testing::run_scene(free_drop + R"(
       set Output directory = drop-inertial
       subsection Fluid solver
         set Ambient viscosity = 1e-3
@@ -297,9 +294,8 @@ namespace
         set End time = 3e-4
       end
     )");
-    const double acceleration = 9.81 * 1000 / (2000 + 500);
-    const double stokes_speed =
-      2. / 3 * 1000 * 9.81 * 1e-8 / 1e-3 * 2. / 5;
+    const double acceleration    = 9.81 * 1000 / (2000 + 500);
+    const double stokes_speed    = 2. / 3 * 1000 * 9.81 * 1e-8 / 1e-3 * 2. / 5;
     const std::vector<double> &t = result.column("time");
     const std::vector<double> &u = result.column("sample_velocity");
     for (unsigned int i = 1; i < t.size(); ++i)
@@ -329,7 +325,7 @@ namespace
     deallog << "axisymmetric Newtonian drop, relaxing" << std::endl;
     const double R = 100e-6, eta = 1, gamma = 1e-3;
     const double relaxation_time = 35. / 16 * eta * R / gamma;
-    const auto   result          = Testing::run_scene(free_drop + R"(
+    const auto   result = Testing::run_scene(free_drop + R"(
       set Output directory = relaxing-drop
       subsection Geometry
         set Shape = ellipsoid
@@ -354,11 +350,11 @@ namespace
       end
     )");
     // Least-squares slope of log D over the rows after the first step.
-    const std::vector<double> &t = result.column("time");
-    const std::vector<double> &H = result.column("height");
-    const std::vector<double> &W = result.column("width");
-    double       st = 0, sy = 0, stt = 0, sty = 0;
-    unsigned int n  = 0;
+    const std::vector<double> &t  = result.column("time");
+    const std::vector<double> &H  = result.column("height");
+    const std::vector<double> &W  = result.column("width");
+    double                     st = 0, sy = 0, stt = 0, sty = 0;
+    unsigned int               n = 0;
     for (unsigned int i = 1; i < t.size(); ++i)
       {
         const double y = std::log((H[i] - W[i]) / (H[i] + W[i]));
@@ -371,8 +367,8 @@ namespace
     const double rate = -(n * sty - st * sy) / (n * stt - st * st);
     std::cout << "  D from " << (H[0] - W[0]) / (H[0] + W[0]) << " to "
               << (H.back() - W.back()) / (H.back() + W.back())
-              << ", decay rate " << rate << " /s, exact "
-              << 1 / relaxation_time << " /s" << std::endl;
+              << ", decay rate " << rate << " /s, exact " << 1 / relaxation_time
+              << " /s" << std::endl;
     Testing::check_below("|decay rate / exact - 1|",
                          std::abs(rate * relaxation_time - 1),
                          bound);

@@ -7,7 +7,8 @@ namespace Spheroid
 {
   /**
    * The physics a scene may switch on (subsection "Physics"); every default
-   * is the paper's: no gravity, no surface tension, creeping flow.  A term that is off is not assembled.
+   * is the paper's: no gravity, no surface tension, creeping flow.  A term that
+   * is off is not assembled.
    */
   struct PhysicsParameters
   {
@@ -33,10 +34,10 @@ namespace Spheroid
       return buoyant_weight_density() != 0;
     }
 
-    double gravity         = 0;    ///< g [m/s^2]
-    double sample_density  = 1000; ///< rho_s [kg/m^3]
-    double ambient_density = 1000; ///< rho_a [kg/m^3]
-    double surface_tension = 0;    ///< gamma [N/m], fluid only
+    double gravity         = 0;     ///< g [m/s^2]
+    double sample_density  = 1000;  ///< rho_s [kg/m^3]
+    double ambient_density = 1000;  ///< rho_a [kg/m^3]
+    double surface_tension = 0;     ///< gamma [N/m], fluid only
     bool   inertia         = false; ///< fluid only: rho Du/Dt, else Stokes
   };
 } // namespace Spheroid

@@ -49,12 +49,12 @@ namespace Spheroid
       double force = 0;
       /// Upper plate on the ambient medium in its region (the reaction of
       /// the forcing), computed part [N].
-      double       ambient_force   = 0;
+      double ambient_force = 0;
       /// The same two on the lower plate [N].
       double       lower_force         = 0;
       double       lower_ambient_force = 0;
-      unsigned int active_points   = 0; ///< sample points pushed by a plate
-      unsigned int switched_points = 0; ///< changed since the last iterate
+      unsigned int active_points       = 0; ///< sample points pushed by a plate
+      unsigned int switched_points     = 0; ///< changed since the last iterate
     };
 
     /// The flow inside the sample.
