@@ -35,6 +35,14 @@ namespace Spheroid
       {
         return 1 / std::sqrt(4 / (dt * dt) + 4 * u.norm_square() / (h * h));
       }
+
+      /// Sylvester's criterion: all leading principal minors positive.
+      bool
+      is_positive_definite(const SymmetricTensor<2, 3> &t)
+      {
+        return t[0][0] > 0 && t[0][0] * t[1][1] - t[0][1] * t[0][1] > 0 &&
+               determinant(t) > 0;
+      }
     } // namespace
 
 
@@ -217,9 +225,19 @@ namespace Spheroid
     {
       TimerOutput::Scope               scope(context.timer, "tensor update");
       const FEValuesExtractors::Vector velocity(0);
-      // Lumped L2 projection from the quadrature points to the nodes: every
-      // node gets a positive-weighted mean of the updated tensors around it,
-      // so positive definiteness is kept.
+      // Each node's tensors are updated with the sample's velocity gradient
+      // lumped to that node (its H-weighted mean over the cells around the
+      // node): a node changes by its own step deformation only, so nothing
+      // is averaged from step to step.  (Updating at the quadrature points
+      // and projecting back to the nodes smoothed the tensors once a step;
+      // over the 192 steps of a compression and hold that spread the
+      // surface's deficit 40 um into the sample, and the hold force of the
+      // homogeneous cylinder on R/16 came out 20 % low instead of 10 %.)
+      // Where a node's transported tensors are not positive definite (SUPG
+      // overshoots at a surface that leaves a plate) or its gradient would
+      // fold the step's deformation, the node takes the lumped projection
+      // of the tensors updated at the quadrature points around it: a
+      // positive-weighted mean of positive definite tensors.
       const QGauss<dim>                    nodal_quadrature(2);
       FEValues<dim>                        scalar_values(mapping,
                                   scalar_fe,
@@ -240,18 +258,26 @@ namespace Spheroid
       const double              eps = smoothing_width();
 
       // Sums over the cells around each node, writable on ghost nodes too.
-      const MPI_Comm comm = context.mpi_communicator;
-      Vector         weight;
-      weight.reinit(scalar_owned, scalar_relevant, comm, true);
+      const MPI_Comm comm     = context.mpi_communicator;
+      const auto     node_sum = [&]() {
+        Vector sum;
+        sum.reinit(scalar_owned, scalar_relevant, comm, true);
+        return sum;
+      };
+      Vector weight = node_sum();
       // The in-plane components, then (axisymmetric) the hoop ones.
       const unsigned int n_stored =
         n_tensor_components + (axisymmetric ? 1 : 0);
       std::vector<Vector> A_sum(n_stored), B_sum(n_stored);
       for (unsigned int c = 0; c < n_stored; ++c)
         {
-          A_sum[c].reinit(scalar_owned, scalar_relevant, comm, true);
-          B_sum[c].reinit(scalar_owned, scalar_relevant, comm, true);
+          A_sum[c] = node_sum();
+          B_sum[c] = node_sum();
         }
+      // The 3D velocity gradient, component (a, b) at 3 a + b.
+      std::vector<Vector> L_sum(9);
+      for (Vector &sum : L_sum)
+        sum = node_sum();
       const auto stored_index = [](const unsigned int c) {
         return c < n_tensor_components ?
                  SymmetricTensor<2, dim>::unrolled_to_component_indices(c) :
@@ -293,31 +319,76 @@ namespace Spheroid
                         A_sum[c](dof_indices[i]) += w * tensors.maxwell[index];
                         B_sum[c](dof_indices[i]) += w * tensors.total[index];
                       }
+                    for (unsigned int a = 0; a < 3; ++a)
+                      for (unsigned int b = 0; b < 3; ++b)
+                        L_sum[3 * a + b](dof_indices[i]) += w * L_3d[a][b];
                   }
               }
           }
       weight.compress(VectorOperation::add);
-      // Nodes without sample material around them keep the tensors at rest.
       for (unsigned int c = 0; c < n_stored; ++c)
         {
           A_sum[c].compress(VectorOperation::add);
           B_sum[c].compress(VectorOperation::add);
-          const auto   index    = stored_index(c);
-          const double identity = (index[0] == index[1] ? 1. : 0.);
-          Vector       A(scalar_owned, comm), B(scalar_owned, comm);
-          for (const types::global_dof_index i : scalar_owned)
+        }
+      for (Vector &sum : L_sum)
+        sum.compress(VectorOperation::add);
+
+      std::vector<Vector> A(n_stored), B(n_stored);
+      for (unsigned int c = 0; c < n_stored; ++c)
+        {
+          A[c].reinit(scalar_owned, comm);
+          B[c].reinit(scalar_owned, comm);
+        }
+      for (const types::global_dof_index i : scalar_owned)
+        {
+          // Nodes without sample material around them keep the tensors at
+          // rest.
+          ElasticTensors<3> tensors = ElasticTensors<3>::identity();
+          if (weight(i) > 0)
             {
-              const bool outside = !(weight(i) > 0);
-              A(i)               = outside ? identity : A_sum[c](i) / weight(i);
-              B(i)               = outside ? identity : B_sum[c](i) / weight(i);
+              SymmetricTensor<2, dim> maxwell, total;
+              for (unsigned int c = 0; c < n_tensor_components; ++c)
+                {
+                  maxwell[stored_index(c)] = transported.maxwell[c](i);
+                  total[stored_index(c)]   = transported.total[c](i);
+                }
+              const ElasticTensors<3> transported_here{
+                embedded<dim>(maxwell,
+                              axisymmetric ? transported.maxwell_hoop(i) : 1.),
+                embedded<dim>(total,
+                              axisymmetric ? transported.total_hoop(i) : 1.)};
+              Tensor<2, 3> L_node;
+              for (unsigned int a = 0; a < 3; ++a)
+                for (unsigned int b = 0; b < 3; ++b)
+                  L_node[a][b] = L_sum[3 * a + b](i) / weight(i);
+              if (is_positive_definite(transported_here.maxwell) &&
+                  is_positive_definite(transported_here.total) &&
+                  law.admissible(L_node))
+                tensors = law.updated_tensors(transported_here, L_node);
+              else
+                for (unsigned int c = 0; c < n_stored; ++c)
+                  {
+                    tensors.maxwell[stored_index(c)] = A_sum[c](i) / weight(i);
+                    tensors.total[stored_index(c)]   = B_sum[c](i) / weight(i);
+                  }
             }
-          A.compress(VectorOperation::insert);
-          B.compress(VectorOperation::insert);
-          scalar_constraints.distribute(A);
-          scalar_constraints.distribute(B);
+          for (unsigned int c = 0; c < n_stored; ++c)
+            {
+              A[c](i) = tensors.maxwell[stored_index(c)];
+              B[c](i) = tensors.total[stored_index(c)];
+            }
+        }
+      for (unsigned int c = 0; c < n_stored; ++c)
+        {
+          A[c].compress(VectorOperation::insert);
+          B[c].compress(VectorOperation::insert);
+          scalar_constraints.distribute(A[c]);
+          scalar_constraints.distribute(B[c]);
           (c < n_tensor_components ? updated.maxwell[c] :
-                                     updated.maxwell_hoop)                  = A;
-          (c < n_tensor_components ? updated.total[c] : updated.total_hoop) = B;
+                                     updated.maxwell_hoop) = A[c];
+          (c < n_tensor_components ? updated.total[c] : updated.total_hoop) =
+            B[c];
         }
     }
 
