@@ -264,7 +264,7 @@ namespace Spheroid
         sum.reinit(scalar_owned, scalar_relevant, comm, true);
         return sum;
       };
-      Vector weight = node_sum();
+      Vector weight = node_sum(), support = node_sum();
       // The in-plane components, then (axisymmetric) the hoop ones.
       const unsigned int n_stored =
         n_tensor_components + (axisymmetric ? 1 : 0);
@@ -300,6 +300,9 @@ namespace Spheroid
                 // out of a narrow gap) must not leak into the nodes on the
                 // sample's surface.
                 const double H = smoothed_heaviside(-scalars.level_set[q], eps);
+                for (unsigned int i = 0; i < n_dofs; ++i)
+                  support(dof_indices[i]) +=
+                    scalar_values.shape_value(i, q) * scalar_values.JxW(q);
                 const double hoop_rate =
                   axisymmetric ? v[q][0] / flow_values.quadrature_point(q)[0] :
                                  0.;
@@ -326,6 +329,7 @@ namespace Spheroid
               }
           }
       weight.compress(VectorOperation::add);
+      support.compress(VectorOperation::add);
       for (unsigned int c = 0; c < n_stored; ++c)
         {
           A_sum[c].compress(VectorOperation::add);
@@ -362,7 +366,8 @@ namespace Spheroid
               for (unsigned int a = 0; a < 3; ++a)
                 for (unsigned int b = 0; b < 3; ++b)
                   L_node[a][b] = L_sum[3 * a + b](i) / weight(i);
-              if (is_positive_definite(transported_here.maxwell) &&
+              if (weight(i) >= 0.5 * support(i) &&
+                  is_positive_definite(transported_here.maxwell) &&
                   is_positive_definite(transported_here.total) &&
                   law.admissible(L_node))
                 tensors = law.updated_tensors(transported_here, L_node);
