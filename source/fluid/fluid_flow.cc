@@ -581,6 +581,83 @@ namespace Spheroid
 
 
 
+    template <int dim>
+    double
+    FluidModel<dim>::section_force() const
+    {
+      // The paper's eq. 21 integrates n . sigma n over the contact surface.
+      // With creeping flow, no body force and no surface tension the upper
+      // half of the box is in equilibrium under the plate, the open faces
+      // (traction free), the symmetry planes (no shear) and the mid-plane
+      // section, so the same force crosses the section x_(dim-1) = 0; there
+      // the sample is resolved (at the plate the stress is smeared over the
+      // cut cells).  This integrates -sigma_zz over the whole section,
+      // sample and ambient medium, with sigma = -p I + tau at the end of
+      // the step: an independent check of the reaction in `force`.
+      const FEValuesExtractors::Vector velocity(0);
+      const FEValuesExtractors::Scalar pressure(dim);
+      const QGauss<dim - 1>            section_quadrature(3);
+      FEFaceValues<dim>                flow_values(mapping,
+                                    flow_fe,
+                                    section_quadrature,
+                                    update_values | update_gradients |
+                                      update_quadrature_points |
+                                      update_JxW_values);
+      FEFaceValues<dim>                scalar_values(mapping,
+                                      scalar_fe,
+                                      section_quadrature,
+                                      update_values);
+      const unsigned int               n_q = section_quadrature.size();
+      std::vector<double>              pressures(n_q);
+      std::vector<Tensor<2, dim>>      gradients(n_q);
+      std::vector<Tensor<1, dim>>      velocities(n_q);
+      const bool axisymmetric = context.geometry.is_axisymmetric();
+      ScalarValuesAtPoints<dim> scalars(n_q, axisymmetric);
+      const double              eps       = smoothing_width();
+      const double              tolerance = 1e-6 * minimal_cell_size;
+      const unsigned int        z         = dim - 1;
+
+      double force = 0;
+      for (const auto &cell : flow_dof_handler.active_cell_iterators())
+        if (cell->is_locally_owned() && cell->center()[z] > -tolerance)
+          for (const unsigned int f : cell->face_indices())
+            {
+              // Each section face once: from the cell above it.
+              const auto face = cell->face(f);
+              if (std::abs(face->center()[z]) > tolerance ||
+                  std::abs(face->vertex(0)[z] - face->center()[z]) > tolerance)
+                continue;
+              flow_values.reinit(cell, f);
+              scalar_values.reinit(same_cell<dim>(cell, scalar_dof_handler), f);
+              scalars.evaluate(scalar_values, fields);
+              flow_values[velocity].get_function_gradients(flow_solution,
+                                                           gradients);
+              flow_values[velocity].get_function_values(flow_solution,
+                                                        velocities);
+              flow_values[pressure].get_function_values(flow_solution,
+                                                        pressures);
+              for (unsigned int q = 0; q < n_q; ++q)
+                {
+                  const Point<dim> &x = flow_values.quadrature_point(q);
+                  const double      H =
+                    smoothed_heaviside(-scalars.level_set[q], eps);
+                  const double hoop_rate =
+                    axisymmetric ? velocities[q][0] / x[0] : 0.;
+                  const SymmetricTensor<2, 3> D =
+                    symmetrize(embedded<dim>(gradients[q], hoop_rate));
+                  const SymmetricTensor<2, 3> tau =
+                    H * law.extra_stress(D, scalars.tensors(q)) +
+                    (1 - H) * 2 * parameters.ambient_viscosity * D;
+                  force -= (tau[z][z] - pressures[q]) * flow_values.JxW(q) *
+                           context.geometry.measure_weight(x);
+                }
+            }
+      return context.geometry.force_factor() *
+             Utilities::MPI::sum(force, context.mpi_communicator);
+    }
+
+
+
     template class FluidModel<2>;
     template class FluidModel<3>;
   } // namespace Fluid

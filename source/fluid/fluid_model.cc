@@ -423,6 +423,7 @@ namespace Spheroid
       statistics.add_value("force",
                            geometry.force_factor() *
                              (measures.force + measures.ambient_force));
+      statistics.add_value("section_force", section_force());
       statistics.add_value("ambient_force",
                            geometry.force_factor() * measures.ambient_force);
       // With octant symmetry the lower plate is the upper one's mirror.

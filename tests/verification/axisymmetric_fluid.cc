@@ -9,6 +9,10 @@
 // the fluid issue asks for (2 %): the error is 3.3 % here and 2.1 % on
 // R/32, from steps where the surface at a plate crosses a row of vertices,
 // the same as in planar flow (doc/fluid-model.md).
+//
+// It also checks the paper's eq. 21, the stress -p I + tau integrated over
+// the mid-plane section (column section_force), against the plates'
+// reaction (column force): two independent measures of one force.
 
 #include "verification_tools.h"
 
@@ -26,7 +30,8 @@ main(int argc, char **argv)
 
   const double R = 100e-6;
   deallog << "axisymmetric fluid cylinder, compression" << std::endl;
-  Testing::check_homogeneous_run(R"(
+  const Spheroid::IO::StatisticsData statistics =
+    Testing::check_homogeneous_run(R"(
       set Model = fluid
       set Dimension = 2
       set Output directory = cylinder
@@ -48,8 +53,15 @@ main(int argc, char **argv)
         set Write fields = false
       end
     )",
-                                 false,
-                                 numbers::PI * R * R,
-                                 4e-2,
-                                 2e-2);
+                                   false,
+                                   numbers::PI * R * R,
+                                   4e-2,
+                                   2e-2);
+  const std::vector<double> &force = statistics.column("force");
+  Testing::check_below(
+    "max |section force - force| / largest force",
+    Testing::max_difference(statistics.column("section_force"),
+                            force,
+                            *std::max_element(force.begin(), force.end())),
+    1e-2);
 }

@@ -98,7 +98,8 @@ namespace Testing
   /// Verification::HomogeneousCompression (of the solid's or the fluid's law,
   /// as the scene's Model says): force error relative to the peak
   /// force, height error relative to the initial height, volume change.
-  inline void
+  /// Returns the run's statistics.
+  inline Spheroid::IO::StatisticsData
   check_homogeneous_run(const std::string &prm_text,
                         const bool         plane_strain,
                         const double       cross_section,
@@ -159,6 +160,7 @@ namespace Testing
                                std::vector<double>(change.size(), 0.),
                                1.),
                 1e-3);
+    return statistics;
   }
 } // namespace Testing
 

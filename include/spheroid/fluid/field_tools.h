@@ -99,7 +99,7 @@ namespace Spheroid
       /// reinitialised on the cell.
       template <class Fields>
       void
-      evaluate(const dealii::FEValues<dim> &values, const Fields &fields)
+      evaluate(const dealii::FEValuesBase<dim> &values, const Fields &fields)
       {
         values.get_function_values(fields.level_set, level_set);
         for (unsigned int c = 0; c < n_components; ++c)

@@ -200,6 +200,10 @@ namespace Spheroid
       /// phi < 0).
       SampleFlowMeasures
       sample_flow_measures() const;
+      /// The paper's eq. 21 on the mid-plane: -int sigma_zz over the
+      /// section x_(dim-1) = 0 of the whole box, sigma = -p I + tau.
+      double
+      section_force() const;
 
       SimulationContext<dim> context;
       FluidSolverParameters  parameters;
