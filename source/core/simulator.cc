@@ -244,18 +244,25 @@ namespace Spheroid
 
 
   template <int dim>
+  void
+  Simulator<dim>::setup()
+  {
+    TimerOutput::Scope scope(*timer, "setup");
+    // The solid lives on the sample, the fluid on a box around it.
+    if (run_parameters.model == "fluid")
+      geometry.create_box_mesh(triangulation);
+    else
+      geometry.create_sample_mesh(triangulation);
+    model->setup();
+  }
+
+
+
+  template <int dim>
   RunSummary
   Simulator<dim>::run_protocol()
   {
-    {
-      TimerOutput::Scope scope(*timer, "setup");
-      // The solid lives on the sample, the fluid on a box around it.
-      if (run_parameters.model == "fluid")
-        geometry.create_box_mesh(triangulation);
-      else
-        geometry.create_sample_mesh(triangulation);
-      model->setup();
-    }
+    setup();
 
     double       t    = 0;
     unsigned int step = 0;

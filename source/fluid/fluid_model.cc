@@ -52,6 +52,13 @@ namespace Spheroid
                         "may move in one step; a longer step is cut (the "
                         "transport and the plate contact see the surface "
                         "only where it was at the start of the step).");
+      prm.declare_entry("Reinitialise level set",
+                        "true",
+                        Patterns::Bool(),
+                        "After every step, reset phi to the signed distance "
+                        "from its zero level set at the vertices of the "
+                        "cells that level set does not cut (the cut cells "
+                        "keep theirs, so the surface does not move).");
       prm.declare_entry("Direct solver",
                         "Amesos_Mumps",
                         Patterns::Selection("Amesos_Mumps|Amesos_Klu"),
@@ -71,7 +78,8 @@ namespace Spheroid
       max_contact_iterations = prm.get_integer("Maximum contact iterations");
       max_interface_courant =
         prm.get_double("Maximum interface Courant number");
-      direct_solver = prm.get("Direct solver");
+      direct_solver          = prm.get("Direct solver");
+      reinitialise_level_set = prm.get_bool("Reinitialise level set");
       prm.leave_subsection();
     }
 
@@ -137,10 +145,10 @@ namespace Spheroid
       DoFTools::map_dofs_to_support_points(mapping,
                                            scalar_dof_handler,
                                            support_points);
-      scalar_dof_heights.clear();
+      scalar_dof_positions.clear();
       for (const auto &[dof, x] : support_points)
         if (scalar_owned.is_element(dof))
-          scalar_dof_heights.emplace_back(dof, x[dim - 1]);
+          scalar_dof_positions.emplace_back(dof, x);
 
       law.set_time_step(context.run.time_step);
       initialise_fields();
@@ -370,6 +378,8 @@ namespace Spheroid
       update_tensors(flow_solution, new_fields);
       keep_out_of_plates(new_fields.level_set);
       restore_volume(new_fields.level_set);
+      if (parameters.reinitialise_level_set)
+        reinitialise(new_fields.level_set);
 
       const auto [lowest, highest] = tensor_eigenvalue_range(new_fields);
       if (!(lowest > 0) || !std::isfinite(highest))

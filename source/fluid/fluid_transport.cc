@@ -12,6 +12,7 @@
 #include <deal.II/hp/q_collection.h>
 #include <deal.II/non_matching/fe_immersed_values.h>
 #include <deal.II/non_matching/quadrature_generator.h>
+#include <deal.II/numerics/vector_tools.h>
 
 #include <spheroid/fluid/field_tools.h>
 #include <spheroid/fluid/fluid_model.h>
@@ -529,9 +530,10 @@ namespace Spheroid
       const double offset = 1e-3 * minimal_cell_size;
       Vector       owned(scalar_owned, context.mpi_communicator);
       owned = level_set;
-      for (const auto &[dof, z] : scalar_dof_heights)
+      for (const auto &[dof, x] : scalar_dof_positions)
         {
-          double phi = owned(dof);
+          const double z   = x[dim - 1];
+          double       phi = owned(dof);
           for (const Contact::RigidPlate &plate : plates.plates)
             {
               const double beyond = plate.side * (z - plate.position);
@@ -644,6 +646,187 @@ namespace Spheroid
       const MPI_Comm comm = context.mpi_communicator;
       return {Utilities::MPI::min(smallest, comm),
               Utilities::MPI::max(largest, comm)};
+    }
+
+
+
+    template <int dim>
+    std::vector<Point<dim>>
+    FluidModel<dim>::surface_points(const Vector &level_set,
+                                    Vector       *on_surface) const
+    {
+      // deal.II's cut-cell surface quadrature: three points per cut cell
+      // and direction on the zero level set of the Q1 phi.
+      const hp::QCollection<1>                      rule(QGauss<1>(3));
+      NonMatching::DiscreteQuadratureGenerator<dim> generator(
+        rule, scalar_dof_handler, level_set);
+      std::vector<Point<dim>>              points;
+      std::vector<types::global_dof_index> dof_indices(
+        scalar_fe.n_dofs_per_cell());
+      for (const auto &cell : scalar_dof_handler.active_cell_iterators())
+        if (cell->is_locally_owned())
+          {
+            bool negative = false, positive = false;
+            for (const unsigned int v : cell->vertex_indices())
+              {
+                const double phi = level_set(cell->vertex_dof_index(v, 0));
+                negative |= (phi < 0);
+                positive |= (phi > 0);
+              }
+            if (!(negative && positive))
+              continue;
+            generator.generate(cell);
+            const NonMatching::ImmersedSurfaceQuadrature<dim> &surface =
+              generator.get_surface_quadrature();
+            if (surface.size() == 0)
+              continue;
+            NonMatching::FEImmersedSurfaceValues<dim> values(
+              mapping,
+              scalar_fe,
+              surface,
+              update_quadrature_points | update_JxW_values);
+            values.reinit(cell);
+            for (const unsigned int q : values.quadrature_point_indices())
+              points.push_back(values.quadrature_point(q));
+            if (on_surface != nullptr)
+              {
+                cell->get_dof_indices(dof_indices);
+                for (const types::global_dof_index i : dof_indices)
+                  (*on_surface)(i) = 1;
+              }
+          }
+      return points;
+    }
+
+
+
+    template <int dim>
+    void
+    FluidModel<dim>::reinitialise(Vector &level_set) const
+    {
+      // The transport and the volume correction let |grad phi| drift from 1
+      // (0.8 to 0.9 after the cylinder's compression), and the widths of
+      // the smoothed sample indicator and of the plates' clearance are
+      // measured in phi.  The vertices of the cells the surface cuts keep
+      // their phi, so neither the surface nor the volume moves; every other
+      // vertex gets sign(phi) times its distance to the nearest point of the
+      // surface's quadrature.  Such a vertex is at least a cell from the
+      // surface, where sampling the surface at a spacing s overestimates
+      // the distance by at most s^2 / (8 h): about 1/70 of a cell here.
+      // (A search over all points; a tree would do on larger meshes.)
+      TimerOutput::Scope scope(context.timer, "reinitialisation");
+      const MPI_Comm     comm = context.mpi_communicator;
+      Vector             on_surface;
+      on_surface.reinit(scalar_owned, scalar_relevant, comm, true);
+      std::vector<Point<dim>> points;
+      for (const auto &part :
+           Utilities::MPI::all_gather(comm,
+                                      surface_points(level_set, &on_surface)))
+        points.insert(points.end(), part.begin(), part.end());
+      on_surface.compress(VectorOperation::add);
+      if (points.empty())
+        return;
+
+      Vector owned(scalar_owned, comm);
+      owned = level_set;
+      for (const auto &[dof, x] : scalar_dof_positions)
+        {
+          if (on_surface(dof) > 0)
+            continue;
+          double nearest = std::numeric_limits<double>::max();
+          for (const Point<dim> &p : points)
+            nearest = std::min(nearest, x.distance_square(p));
+          owned(dof) = (owned(dof) < 0 ? -1. : 1.) * std::sqrt(nearest);
+        }
+      owned.compress(VectorOperation::insert);
+      scalar_constraints.distribute(owned);
+      level_set = owned;
+    }
+
+
+
+    namespace
+    {
+      /// A velocity field as the flow system's function (pressure 0).
+      template <int dim>
+      class FlowFromVelocity : public Function<dim>
+      {
+      public:
+        explicit FlowFromVelocity(const Function<dim> &velocity)
+          : Function<dim>(dim + 1)
+          , velocity(velocity)
+        {}
+
+        double
+        value(const Point<dim> &x, const unsigned int component) const override
+        {
+          return component < dim ? velocity.value(x, component) : 0.;
+        }
+
+      private:
+        const Function<dim> &velocity;
+      };
+    } // namespace
+
+
+
+    template <int dim>
+    void
+    FluidModel<dim>::move_sample(const Function<dim> &velocity, const double dt)
+    {
+      AssertDimension(velocity.n_components, dim);
+      step_length = dt;
+      plates      = context.geometry.plates(0, false);
+      VectorTools::interpolate(mapping,
+                               flow_dof_handler,
+                               FlowFromVelocity<dim>(velocity),
+                               flow_owned_solution);
+      flow_solution = flow_owned_solution;
+      transport(fields, transported, flow_solution);
+      new_fields = transported;
+      restore_volume(new_fields.level_set);
+      if (parameters.reinitialise_level_set)
+        reinitialise(new_fields.level_set);
+      accept_time_step();
+    }
+
+
+
+    template <int dim>
+    double
+    FluidModel<dim>::sample_volume() const
+    {
+      return context.geometry.volume_factor() *
+             sample_volume_and_area(fields.level_set).first;
+    }
+
+
+
+    template <int dim>
+    double
+    FluidModel<dim>::surface_error(const Function<dim> &exact) const
+    {
+      double error = 0;
+      for (const Point<dim> &x : surface_points(fields.level_set, nullptr))
+        error = std::max(error, std::abs(exact.value(x)));
+      return Utilities::MPI::max(error, context.mpi_communicator);
+    }
+
+
+
+    template <int dim>
+    double
+    FluidModel<dim>::level_set_error(const Function<dim> &exact,
+                                     const double         band) const
+    {
+      double error = 0;
+      for (const auto &[dof, x] : scalar_dof_positions)
+        {
+          const double d = exact.value(x);
+          if (std::abs(d) < band)
+            error = std::max(error, std::abs(fields.level_set(dof) - d));
+        }
+      return Utilities::MPI::max(error, context.mpi_communicator);
     }
 
 

@@ -53,6 +53,17 @@ namespace Spheroid
     RunSummary
     run();
 
+    /// Creates the mesh and sets up the model; run() begins with it.
+    void
+    setup();
+
+    /// The model, for verification that drives it directly after setup().
+    PhysicsModel<dim> &
+    physics_model()
+    {
+      return *model;
+    }
+
   private:
     RunSummary
     run_protocol();

@@ -1,6 +1,7 @@
 #ifndef spheroid_fluid_fluid_model_h
 #define spheroid_fluid_fluid_model_h
 
+#include <deal.II/base/function.h>
 #include <deal.II/base/parameter_handler.h>
 #include <deal.II/base/quadrature_lib.h>
 #include <deal.II/dofs/dof_handler.h>
@@ -39,6 +40,7 @@ namespace Spheroid
       double       interface_thickness    = 1;
       unsigned int max_contact_iterations = 12;
       double       max_interface_courant  = 1;
+      bool         reinitialise_level_set = true;
       std::string  direct_solver          = "Amesos_Mumps";
     };
 
@@ -81,10 +83,10 @@ namespace Spheroid
      *      to a fixed active set; in the plate regions a penalty forcing that
      *      keeps the ambient medium from flowing through the plates;
      *   2. transport of phi, A1, B with that velocity (implicit Euler, SUPG);
-     *   3. the tensors' local update with the new velocity gradient
-     *      (FluidLaw::updated_tensors at quadrature points, lumped L2
-     *      projection weighted by the sample indicator back to the nodes);
-     *   4. a constant shift of phi that restores the sample volume.
+     *   3. the tensors' local update at the nodes (FluidLaw::updated_tensors)
+     *      with the sample's velocity gradient lumped to each node;
+     *   4. a constant shift of phi that restores the sample volume, and phi
+     *      reinitialised to a signed distance away from the surface.
      * See doc/fluid-model.md.
      */
     template <int dim>
@@ -109,6 +111,24 @@ namespace Spheroid
       add_statistics(IO::StatisticsTable &statistics) override;
       void
       write_fields(const double t) override;
+
+      /// For verification of the level set alone (after setup()): moves
+      /// the sample over a step of length @p dt with the velocity field
+      /// @p velocity instead of the flow's, then corrects its volume and
+      /// reinitialises phi as a step does; the tensors are left alone.
+      void
+      move_sample(const dealii::Function<dim> &velocity, const double dt);
+      /// The sample's volume (axisymmetric: of the whole sample).
+      double
+      sample_volume() const;
+      /// Largest |d| over the zero level set (its cut-cell quadrature
+      /// points), with d the signed distance @p exact to the true surface.
+      double
+      surface_error(const dealii::Function<dim> &exact) const;
+      /// Largest |phi - d| over the level-set DoFs where |d| < @p band.
+      double
+      level_set_error(const dealii::Function<dim> &exact,
+                      const double                 band) const;
 
     private:
       using Vector = dealii::TrilinosWrappers::MPI::Vector;
@@ -183,6 +203,15 @@ namespace Spheroid
       restore_volume(Vector &level_set);
       void
       keep_out_of_plates(Vector &level_set) const;
+      /// Points on the zero level set of @p level_set (cut-cell surface
+      /// quadrature, owned cells); marks the cut cells' vertices in
+      /// @p on_surface if given.
+      std::vector<dealii::Point<dim>>
+      surface_points(const Vector &level_set, Vector *on_surface) const;
+      /// phi back to the signed distance from its zero level set, away
+      /// from the cells that level set cuts.
+      void
+      reinitialise(Vector &level_set) const;
       /// Lowest and highest coordinate @p direction of the sample.
       std::pair<double, double>
       interface_extent(const Vector      &level_set,
@@ -245,9 +274,10 @@ namespace Spheroid
       double             surface_penalty;    ///< sample contact [Pa / m]
       double             step_length = 0;
       double             minimal_cell_size;
-      /// Vertical coordinate of each owned level-set DoF (Q1: a vertex).
-      std::vector<std::pair<dealii::types::global_dof_index, double>>
-                   scalar_dof_heights;
+      /// Position of each owned level-set DoF (Q1: a vertex).
+      std::vector<
+        std::pair<dealii::types::global_dof_index, dealii::Point<dim>>>
+                   scalar_dof_positions;
       double       initial_volume = 0;
       FlowMeasures measures;
       unsigned int contact_iterations = 0;

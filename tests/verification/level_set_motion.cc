@@ -1,0 +1,193 @@
+// Checks the fluid's level set alone (transport with SUPG, volume
+// correction, reinitialisation), driven by a prescribed velocity instead of
+// the flow: a disk translated by 8 cells and an ellipse turned by 90
+// degrees in a rigid rotation keep their volume and their shape.  Reported
+// on the screen and bounded here: the volume change, the largest distance of
+// the computed surface from the exact one (in cells), and the largest error
+// of phi as a signed distance within three cells of the surface.
+//
+// Measured (cells of R/16): the disk 0.054 cells off its exact surface, phi
+// within 0.06 cells of the distance; the ellipse 0.67 cells, nearly all of
+// it the implicit Euler step's damping of the shape as it turns (0.43 with
+// half the step, 0.30 with a quarter).
+
+#include <spheroid/fluid/fluid_model.h>
+
+#include <deal.II/base/function.h>
+
+#include "verification_tools.h"
+
+#include <fstream>
+
+using namespace dealii;
+
+namespace
+{
+  const double R     = 100e-6;
+  const double cell  = R / 16; // Global refinement = 2
+  const double speed = 5e-6;   // [m/s]
+
+  /// Translation with constant velocity (speed, 0).
+  class Translation : public Function<2>
+  {
+  public:
+    Translation()
+      : Function<2>(2)
+    {}
+    double
+    value(const Point<2> &, const unsigned int component) const override
+    {
+      return component == 0 ? speed : 0.;
+    }
+  };
+
+  /// Signed distance to the disk of radius R centred at (speed t, 0).
+  class TranslatedDisk : public Function<2>
+  {
+  public:
+    explicit TranslatedDisk(const double t)
+      : centre(speed * t, 0)
+    {}
+    double
+    value(const Point<2> &x, const unsigned int) const override
+    {
+      return x.distance(centre) - R;
+    }
+
+  private:
+    const Point<2> centre;
+  };
+
+  /// Rigid rotation about the origin with angular velocity omega.
+  class Rotation : public Function<2>
+  {
+  public:
+    explicit Rotation(const double omega)
+      : Function<2>(2)
+      , omega(omega)
+    {}
+    double
+    value(const Point<2> &x, const unsigned int component) const override
+    {
+      return component == 0 ? -omega * x[1] : omega * x[0];
+    }
+
+  private:
+    const double omega;
+  };
+
+  /// Distance to the ellipse with semi-axes a (along x) and c, turned by
+  /// angle, to first order near it: f / |grad f| with f = rho - 1.
+  class TurnedEllipse : public Function<2>
+  {
+  public:
+    TurnedEllipse(const double a, const double c, const double angle)
+      : a(a)
+      , c(c)
+      , angle(angle)
+    {}
+    double
+    value(const Point<2> &x, const unsigned int) const override
+    {
+      // Back to the ellipse's own frame.
+      const double u   = std::cos(angle) * x[0] + std::sin(angle) * x[1];
+      const double v   = -std::sin(angle) * x[0] + std::cos(angle) * x[1];
+      const double rho = std::sqrt(u * u / (a * a) + v * v / (c * c));
+      const double gradient =
+        std::sqrt(u * u / std::pow(a, 4) + v * v / std::pow(c, 4)) / rho;
+      return (rho - 1) / gradient;
+    }
+
+  private:
+    const double a, c, angle;
+  };
+
+  std::string
+  scene(const std::string &shape, const double height, const std::string &name)
+  {
+    return R"(
+      set Model = fluid
+      set Dimension = 2
+      subsection Geometry
+        set Shape = )" +
+           shape + R"(
+        set Radius = 100e-6
+        set Height = )" +
+           std::to_string(height) + R"(
+        set Symmetry = full
+        set Global refinement = 2
+        set Box width = 2
+        set Box margin = 1
+      end
+      subsection Output
+        set Write fields = false
+      end
+      set Output directory = )" +
+           name + "\n";
+  }
+
+  /// Moves the sample of @p prm_text with @p velocity for @p n_steps steps of
+  /// @p dt and checks it against @p exact at the end.
+  void
+  check_motion(const std::string &what,
+               const std::string &prm_text,
+               const Function<2> &velocity,
+               const unsigned int n_steps,
+               const double       dt,
+               const Function<2> &exact,
+               const double       surface_bound,
+               const double       level_set_bound)
+  {
+    deallog << what << std::endl;
+    ParameterHandler prm;
+    Testing::parse(prm, prm_text);
+    Spheroid::Simulator<2> simulator(prm, MPI_COMM_WORLD);
+    simulator.setup();
+    auto &fluid =
+      dynamic_cast<Spheroid::Fluid::FluidModel<2> &>(simulator.physics_model());
+    const double initial_volume = fluid.sample_volume();
+    for (unsigned int step = 0; step < n_steps; ++step)
+      fluid.move_sample(velocity, dt);
+    Testing::check_below("|volume change|",
+                         std::abs(fluid.sample_volume() / initial_volume - 1),
+                         1e-6);
+    Testing::check_below("surface error / cell",
+                         fluid.surface_error(exact) / cell,
+                         surface_bound);
+    Testing::check_below("signed-distance error within 3 cells / cell",
+                         fluid.level_set_error(exact, 3 * cell) / cell,
+                         level_set_bound);
+  }
+} // namespace
+
+int
+main(int argc, char **argv)
+{
+  Utilities::MPI::MPI_InitFinalize mpi(argc, argv, 1);
+  std::ofstream                    logfile("output");
+  deallog.attach(logfile);
+  deallog.depth_console(0);
+
+  // 50 um (8 cells) in 20 steps of 0.4 cells.
+  const double dt = 0.5;
+  check_motion("disk translated by 8 cells",
+               scene("ellipse", 2 * R, "translation"),
+               Translation(),
+               20,
+               dt,
+               TranslatedDisk(20 * dt),
+               0.1,
+               0.1);
+
+  // A quarter turn of the ellipse 100 um x 60 um in 40 steps (its tip
+  // moves 0.6 cells a step).
+  const double omega = numbers::PI / 2 / (40 * dt);
+  check_motion("ellipse turned by 90 degrees",
+               scene("ellipse", 120e-6, "rotation"),
+               Rotation(omega),
+               40,
+               dt,
+               TurnedEllipse(R, 60e-6, numbers::PI / 2),
+               0.75,
+               0.75);
+}
