@@ -52,6 +52,13 @@ namespace Spheroid
                         "may move in one step; a longer step is cut (the "
                         "transport and the plate contact see the surface "
                         "only where it was at the start of the step).");
+      prm.declare_entry("Transport scheme",
+                        "Crank-Nicolson",
+                        Patterns::Selection("implicit Euler|Crank-Nicolson"),
+                        "Time scheme of the transport of the level set and "
+                        "the tensors (both with SUPG): Crank-Nicolson (second "
+                        "order) or implicit Euler (first order; it damps a "
+                        "surface that turns).");
       prm.declare_entry("Reinitialise level set",
                         "true",
                         Patterns::Bool(),
@@ -80,6 +87,8 @@ namespace Spheroid
         prm.get_double("Maximum interface Courant number");
       direct_solver          = prm.get("Direct solver");
       reinitialise_level_set = prm.get_bool("Reinitialise level set");
+      transport_theta =
+        (prm.get("Transport scheme") == "Crank-Nicolson" ? 0.5 : 1.);
       prm.leave_subsection();
     }
 

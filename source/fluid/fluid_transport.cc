@@ -84,9 +84,14 @@ namespace Spheroid
       FullMatrix<double>                  cell_matrix(n_dofs, n_dofs);
       std::vector<dealii::Vector<double>> cell_rhs(
         n_fields, dealii::Vector<double>(n_dofs));
-      std::vector<types::global_dof_index> dof_indices(n_dofs);
-      std::vector<Tensor<1, dim>>          u(n_q), u_face(n_face_q);
-      std::vector<std::vector<double>>     c_old(n_fields,
+      std::vector<types::global_dof_index>     dof_indices(n_dofs);
+      std::vector<Tensor<1, dim>>              u(n_q), u_face(n_face_q);
+      std::vector<std::vector<Tensor<1, dim>>> grad_c_old(
+        n_fields, std::vector<Tensor<1, dim>>(n_q));
+      // theta = 1: implicit Euler; 1/2: Crank-Nicolson (second order, no
+      // damping of a surface that turns).
+      const double                     theta = parameters.transport_theta;
+      std::vector<std::vector<double>> c_old(n_fields,
                                              std::vector<double>(n_q)),
         c_face(n_fields, std::vector<double>(n_face_q));
       std::vector<double> test(n_dofs);
@@ -101,7 +106,12 @@ namespace Spheroid
             flow_values.reinit(same_cell<dim>(cell, flow_dof_handler));
             flow_values[velocity].get_function_values(velocity_field, u);
             for (unsigned int k = 0; k < n_fields; ++k)
-              scalar_values.get_function_values(*sources[k], c_old[k]);
+              {
+                scalar_values.get_function_values(*sources[k], c_old[k]);
+                if (theta < 1)
+                  scalar_values.get_function_gradients(*sources[k],
+                                                       grad_c_old[k]);
+              }
             const double h = cell->diameter() / std::sqrt(1. * dim);
             cell_matrix    = 0;
             for (auto &r : cell_rhs)
@@ -118,11 +128,14 @@ namespace Spheroid
                     for (unsigned int j = 0; j < n_dofs; ++j)
                       cell_matrix(i, j) +=
                         (scalar_values.shape_value(j, q) / step_length +
-                         u[q] * scalar_values.shape_grad(j, q)) *
+                         theta * (u[q] * scalar_values.shape_grad(j, q))) *
                         test[i] * JxW;
                     for (unsigned int k = 0; k < n_fields; ++k)
                       cell_rhs[k](i) +=
-                        c_old[k][q] / step_length * test[i] * JxW;
+                        (c_old[k][q] / step_length -
+                         (theta < 1 ? (1 - theta) * (u[q] * grad_c_old[k][q]) :
+                                      0.)) *
+                        test[i] * JxW;
                   }
               }
 

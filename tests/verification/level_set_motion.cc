@@ -6,10 +6,11 @@
 // the computed surface from the exact one (in cells), and the largest error
 // of phi as a signed distance within three cells of the surface.
 //
-// Measured (cells of R/16): the disk 0.054 cells off its exact surface, phi
-// within 0.06 cells of the distance; the ellipse 0.67 cells, nearly all of
-// it the implicit Euler step's damping of the shape as it turns (0.43 with
-// half the step, 0.30 with a quarter).
+// Measured (cells of R/16, Crank-Nicolson): the disk 0.018 cells off its
+// exact surface, phi within 0.024 cells of the distance; the ellipse 0.16
+// and 0.18 cells.  With implicit Euler the ellipse ends 0.67 cells off,
+// nearly all of it the scheme's damping of a shape that turns (0.43 with
+// half the step, 0.30 with a quarter); that case is kept as a reference.
 
 #include <spheroid/fluid/fluid_model.h>
 
@@ -103,7 +104,10 @@ namespace
   };
 
   std::string
-  scene(const std::string &shape, const double height, const std::string &name)
+  scene(const std::string &shape,
+        const double       height,
+        const std::string &name,
+        const std::string &transport = "Crank-Nicolson")
   {
     return R"(
       set Model = fluid
@@ -118,6 +122,10 @@ namespace
         set Global refinement = 2
         set Box width = 2
         set Box margin = 1
+      end
+      subsection Fluid solver
+        set Transport scheme = )" +
+           transport + R"(
       end
       subsection Output
         set Write fields = false
@@ -176,14 +184,22 @@ main(int argc, char **argv)
                20,
                dt,
                TranslatedDisk(20 * dt),
-               0.1,
-               0.1);
+               0.05,
+               0.05);
 
   // A quarter turn of the ellipse 100 um x 60 um in 40 steps (its tip
   // moves 0.6 cells a step).
   const double omega = numbers::PI / 2 / (40 * dt);
   check_motion("ellipse turned by 90 degrees",
                scene("ellipse", 120e-6, "rotation"),
+               Rotation(omega),
+               40,
+               dt,
+               TurnedEllipse(R, 60e-6, numbers::PI / 2),
+               0.25,
+               0.25);
+  check_motion("ellipse turned by 90 degrees, implicit Euler",
+               scene("ellipse", 120e-6, "rotation-euler", "implicit Euler"),
                Rotation(omega),
                40,
                dt,

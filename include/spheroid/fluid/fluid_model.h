@@ -41,6 +41,7 @@ namespace Spheroid
       unsigned int max_contact_iterations = 12;
       double       max_interface_courant  = 1;
       bool         reinitialise_level_set = true;
+      double       transport_theta        = 0.5; ///< 1/2 CN, 1 implicit Euler
       std::string  direct_solver          = "Amesos_Mumps";
     };
 
