@@ -2,8 +2,9 @@
 // update, the volume correction and the interface measures of the fluid.
 //
 // Every scalar field c (phi and each tensor component) obeys
-// dc/dt + u . grad c = 0 between the local updates; implicit Euler with SUPG
-// (test functions N + delta u . grad N,
+// dc/dt + u . grad c = 0 between the local updates; the theta scheme
+// (Crank-Nicolson by default, implicit Euler on request) with SUPG (the
+// whole residual tested with N + delta u . grad N,
 // delta = (4/dt^2 + 4 |u|^2/h^2)^-1/2) gives one matrix for all of them,
 // factorised once per step.
 

@@ -1,14 +1,19 @@
 // Checks the axisymmetric fluid (Geometry/Symmetry = axisymmetric: hoop
 // rate v_r/r in D, div v and the tensors' update, weight 2 pi r): a cylinder
 // between frictionless plates against the exact homogeneous solution of the
-// fluid law (uniaxial compression of the 3D law) over the first 12 s of the
-// compression (18 % of the height), on cells of R/16.
+// fluid law (uniaxial compression of the 3D law) through the compression
+// and the hold (96 s), on cells of R/16.
 //
-// The bound, 4 % of the force at 12 s, guards the hoop terms (dropping v_r/r
-// from div v or D changes the force by far more) and is not the accuracy
-// the fluid issue asks for (2 %): the error is 3.3 % here and 2.1 % on
-// R/32, from steps where the surface at a plate crosses a row of vertices,
-// the same as in planar flow (doc/fluid-model.md).
+// The bounds are guards, not the accuracy the fluid issue asks for (2 %):
+// - the first 12 s (18 % of the height), 4 % of the force at 12 s: it
+//   guards the hoop terms (dropping v_r/r from div v or D changes the force
+//   by far more); measured 3.5 %, 2.1 % on R/32, from steps where the
+//   surface at a plate crosses a row of vertices;
+// - the whole run, 10 % of the peak (measured 8.3 %, late in the
+//   compression where contact events make the force jump), and the force
+//   at the end of the hold, where only the spring is left, 13 % low at most
+//   (measured 11.7 %; 6.8 % on R/32: the error is first order in h, the
+//   smeared interface's; doc/fluid-model.md).
 //
 // It also checks the paper's eq. 21, the stress -p I + tau integrated over
 // the mid-plane section (column section_force), against the plates'
@@ -29,9 +34,9 @@ main(int argc, char **argv)
   deallog.depth_console(0);
 
   const double R = 100e-6;
-  deallog << "axisymmetric fluid cylinder, compression" << std::endl;
-  const Spheroid::IO::StatisticsData statistics =
-    Testing::check_homogeneous_run(R"(
+  deallog << "axisymmetric fluid cylinder, compression and hold" << std::endl;
+  const Testing::HomogeneousComparison run =
+    Testing::run_homogeneous(R"(
       set Model = fluid
       set Dimension = 2
       set Output directory = cylinder
@@ -47,20 +52,50 @@ main(int argc, char **argv)
         set Ambient viscosity = 10
       end
       subsection Loading
-        set End time = 12
+        set End time = 96
       end
       subsection Output
         set Write fields = false
       end
     )",
-                                   false,
-                                   numbers::PI * R * R,
-                                   4e-2,
-                                   2e-2);
-  const std::vector<double> &force = statistics.column("force");
+                             false,
+                             numbers::PI * R * R);
+  const std::vector<double> &times  = run.statistics.column("time");
+  const std::vector<double> &force  = run.statistics.column("force");
+  const std::vector<double> &height = run.statistics.column("height");
+  const std::vector<double> &exact  = run.exact_force;
+
+  // The first 12 s, against the exact force at 12 s.
+  const unsigned int n_early =
+    std::upper_bound(times.begin(), times.end(), 12 + 1e-9) - times.begin();
+  const std::vector<double> early_force(force.begin(), force.begin() + n_early),
+    early_exact(exact.begin(), exact.begin() + n_early);
+  Testing::check_below("max force error in the first 12 s / force at 12 s",
+                       Testing::max_difference(early_force,
+                                               early_exact,
+                                               early_exact.back()),
+                       4e-2);
+
+  const double peak = *std::max_element(exact.begin(), exact.end());
+  Testing::check_below("max force error / peak force",
+                       Testing::max_difference(force, exact, peak),
+                       0.1);
+  Testing::check_below("force deficit at 96 s",
+                       1 - force.back() / exact.back(),
+                       0.13);
+  Testing::check_below("max height error / initial height",
+                       Testing::max_difference(height,
+                                               run.exact_height,
+                                               run.initial_height),
+                       2e-2);
+  const std::vector<double> &change = run.statistics.column("volume_change");
+  Testing::check_below(
+    "max |volume change|",
+    Testing::max_difference(change, std::vector<double>(change.size(), 0.), 1.),
+    1e-3);
   Testing::check_below(
     "max |section force - force| / largest force",
-    Testing::max_difference(statistics.column("section_force"),
+    Testing::max_difference(run.statistics.column("section_force"),
                             force,
                             *std::max_element(force.begin(), force.end())),
     1e-2);

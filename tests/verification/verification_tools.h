@@ -94,19 +94,22 @@ namespace Testing
             << (value < bound ? "yes" : "no") << std::endl;
   }
 
-  /// Compares a homogeneous compression run with the exact solution of
-  /// Verification::HomogeneousCompression (of the solid's or the fluid's law,
-  /// as the scene's Model says): force error relative to the peak
-  /// force, height error relative to the initial height, volume change.
-  /// Returns the run's statistics.
-  inline Spheroid::IO::StatisticsData
-  check_homogeneous_run(const std::string &prm_text,
-                        const bool         plane_strain,
-                        const double       cross_section,
-                        const double       force_bound,
-                        const double       height_bound)
+  /// A run of a homogeneous compression scene and the exact solution of
+  /// Verification::HomogeneousCompression (of the solid's or the fluid's
+  /// law, as the scene's Model says) at its rows.
+  struct HomogeneousComparison
   {
-    const Spheroid::IO::StatisticsData statistics = run_scene(prm_text);
+    Spheroid::IO::StatisticsData statistics;
+    std::vector<double>          exact_force, exact_height;
+    double                       initial_height;
+  };
+
+  inline HomogeneousComparison
+  run_homogeneous(const std::string &prm_text,
+                  const bool         plane_strain,
+                  const double       cross_section)
+  {
+    HomogeneousComparison result{run_scene(prm_text), {}, {}, 0};
 
     ParameterHandler prm;
     parse(prm, prm_text);
@@ -115,44 +118,68 @@ namespace Testing
     Spheroid::Loading::LoadingSchedule schedule;
     schedule.parse_parameters(prm);
     prm.enter_subsection("Geometry");
-    const double height = prm.get_double("Height");
+    result.initial_height = prm.get_double("Height");
     prm.leave_subsection();
 
-    const std::vector<double> &times = statistics.column("time");
+    const std::vector<double> &times = result.statistics.column("time");
     using Spheroid::Verification::HomogeneousCompression;
     const auto exact =
       (prm.get("Model") == "fluid" ?
-         HomogeneousCompression::for_fluid(
-           material, schedule, plane_strain, height, cross_section) :
-         HomogeneousCompression(
-           material, schedule, plane_strain, height, cross_section))
+         HomogeneousCompression::for_fluid(material,
+                                           schedule,
+                                           plane_strain,
+                                           result.initial_height,
+                                           cross_section) :
+         HomogeneousCompression(material,
+                                schedule,
+                                plane_strain,
+                                result.initial_height,
+                                cross_section))
         .solve(times);
-    std::vector<double> exact_force, exact_height;
     for (const auto &state : exact)
       {
-        exact_force.push_back(state.force);
-        exact_height.push_back(state.height);
+        result.exact_force.push_back(state.force);
+        result.exact_height.push_back(state.height);
       }
-    const double peak =
-      *std::max_element(exact_force.begin(), exact_force.end());
     // On the screen (not compared): the two curves every 12 s, or every row
     // with the environment variable SPHEROID_ALL_ROWS set (for studies).
     for (unsigned int i = 0; i < times.size();
          i += (std::getenv("SPHEROID_ALL_ROWS") ? 1 : 24))
       std::cout << "  t = " << times[i] << ": force "
-                << statistics.column("force")[i] << " exact " << exact_force[i]
-                << ", height " << statistics.column("height")[i] << " exact "
-                << exact_height[i] << std::endl;
+                << result.statistics.column("force")[i] << " exact "
+                << result.exact_force[i] << ", height "
+                << result.statistics.column("height")[i] << " exact "
+                << result.exact_height[i] << std::endl;
+    return result;
+  }
 
-    deallog << "rows: " << times.size() << ", exact peak force "
-            << std::setprecision(4) << peak << std::endl;
+  /// Compares a homogeneous compression run with the exact solution: force
+  /// error relative to the peak force, height error relative to the initial
+  /// height, volume change.  Returns the run's statistics.
+  inline Spheroid::IO::StatisticsData
+  check_homogeneous_run(const std::string &prm_text,
+                        const bool         plane_strain,
+                        const double       cross_section,
+                        const double       force_bound,
+                        const double       height_bound)
+  {
+    const HomogeneousComparison run =
+      run_homogeneous(prm_text, plane_strain, cross_section);
+    const Spheroid::IO::StatisticsData &statistics = run.statistics;
+    const double                        peak =
+      *std::max_element(run.exact_force.begin(), run.exact_force.end());
+    deallog << "rows: " << statistics.column("time").size()
+            << ", exact peak force " << std::setprecision(4) << peak
+            << std::endl;
     check_below("max force error / peak force",
-                max_difference(statistics.column("force"), exact_force, peak),
+                max_difference(statistics.column("force"),
+                               run.exact_force,
+                               peak),
                 force_bound);
     check_below("max height error / initial height",
                 max_difference(statistics.column("height"),
-                               exact_height,
-                               height),
+                               run.exact_height,
+                               run.initial_height),
                 height_bound);
     const std::vector<double> &change = statistics.column("volume_change");
     check_below("max |volume change|",
