@@ -66,6 +66,14 @@ namespace Spheroid
                         "from its zero level set at the vertices of the "
                         "cells that level set does not cut (the cut cells "
                         "keep theirs, so the surface does not move).");
+      prm.declare_entry("Interface refinement",
+                        "0",
+                        Patterns::Integer(0, 6),
+                        "Extra levels of refinement of the cells near the "
+                        "sample's surface (within three of their own sizes), "
+                        "coarsened again once the surface has left them; 0 "
+                        "keeps the uniform mesh of Geometry/Global "
+                        "refinement.");
       prm.declare_entry("Direct solver",
                         "Amesos_Mumps",
                         Patterns::Selection("Amesos_Mumps|Amesos_Klu"),
@@ -87,6 +95,7 @@ namespace Spheroid
         prm.get_double("Maximum interface Courant number");
       direct_solver          = prm.get("Direct solver");
       reinitialise_level_set = prm.get_bool("Reinitialise level set");
+      interface_refinement   = prm.get_integer("Interface refinement");
       transport_theta =
         (prm.get("Transport scheme") == "Crank-Nicolson" ? 0.5 : 1.);
       prm.leave_subsection();
@@ -141,26 +150,13 @@ namespace Spheroid
     void
     FluidModel<dim>::setup()
     {
+      base_level = context.triangulation.n_global_levels() - 1;
       setup_flow();
       setup_scalars();
-
-      double h = std::numeric_limits<double>::max();
-      for (const auto &cell : context.triangulation.active_cell_iterators())
-        if (cell->is_locally_owned())
-          h = std::min(h, cell->diameter() / std::sqrt(1. * dim));
-      minimal_cell_size = Utilities::MPI::min(h, context.mpi_communicator);
-
-      std::map<types::global_dof_index, Point<dim>> support_points;
-      DoFTools::map_dofs_to_support_points(mapping,
-                                           scalar_dof_handler,
-                                           support_points);
-      scalar_dof_positions.clear();
-      for (const auto &[dof, x] : support_points)
-        if (scalar_owned.is_element(dof))
-          scalar_dof_positions.emplace_back(dof, x);
-
+      setup_mesh_data();
       law.set_time_step(context.run.time_step);
       initialise_fields();
+      refine_initial_mesh();
       initial_volume = sample_volume_and_area(fields.level_set).first;
       plates         = context.geometry.plates(0, true);
 
@@ -179,8 +175,32 @@ namespace Spheroid
 
     template <int dim>
     void
+    FluidModel<dim>::setup_mesh_data()
+    {
+      double h = std::numeric_limits<double>::max();
+      for (const auto &cell : context.triangulation.active_cell_iterators())
+        if (cell->is_locally_owned())
+          h = std::min(h, cell->diameter() / std::sqrt(1. * dim));
+      minimal_cell_size = Utilities::MPI::min(h, context.mpi_communicator);
+
+      std::map<types::global_dof_index, Point<dim>> support_points;
+      DoFTools::map_dofs_to_support_points(mapping,
+                                           scalar_dof_handler,
+                                           support_points);
+      scalar_dof_positions.clear();
+      for (const auto &[dof, x] : support_points)
+        if (scalar_owned.is_element(dof))
+          scalar_dof_positions.emplace_back(dof, x);
+    }
+
+
+
+    template <int dim>
+    void
     FluidModel<dim>::setup_flow()
     {
+      // The solver first: its factors refer to the old matrix and vectors.
+      flow_solver.reset();
       const MPI_Comm comm = context.mpi_communicator;
       flow_dof_handler.distribute_dofs(flow_fe);
       flow_owned = flow_dof_handler.locally_owned_dofs();
@@ -222,7 +242,6 @@ namespace Spheroid
       flow_owned_solution.reinit(flow_owned, comm);
       flow_solution.reinit(flow_owned, flow_relevant, comm);
       old_flow_solution.reinit(flow_owned, flow_relevant, comm);
-      flow_solver.reset();
     }
 
 
@@ -231,6 +250,7 @@ namespace Spheroid
     void
     FluidModel<dim>::setup_scalars()
     {
+      transport_solver.reset();
       const MPI_Comm comm = context.mpi_communicator;
       scalar_dof_handler.distribute_dofs(scalar_fe);
       scalar_owned = scalar_dof_handler.locally_owned_dofs();
@@ -255,7 +275,6 @@ namespace Spheroid
       transport_matrix.reinit(sparsity);
       transport_rhs.reinit(scalar_owned, comm);
       transport_owned_solution.reinit(scalar_owned, comm);
-      transport_solver.reset();
 
       for (ScalarFields *f : {&fields, &new_fields, &transported})
         {
@@ -411,6 +430,8 @@ namespace Spheroid
     {
       fields            = new_fields;
       old_flow_solution = flow_solution;
+      if (parameters.interface_refinement > 0)
+        adapt_mesh();
     }
 
 

@@ -11,6 +11,9 @@
 // and 0.18 cells.  With implicit Euler the ellipse ends 0.67 cells off,
 // nearly all of it the scheme's damping of a shape that turns (0.43 with
 // half the step, 0.30 with a quarter); that case is kept as a reference.
+// With one level of refinement along the surface (Interface refinement =
+// 1, adapted after every step) the translated disk is 0.013 of the finer
+// cells off, phi 0.026.
 
 #include <spheroid/fluid/fluid_model.h>
 
@@ -107,7 +110,8 @@ namespace
   scene(const std::string &shape,
         const double       height,
         const std::string &name,
-        const std::string &transport = "Crank-Nicolson")
+        const std::string &transport  = "Crank-Nicolson",
+        const unsigned int refinement = 0)
   {
     return R"(
       set Model = fluid
@@ -126,6 +130,8 @@ namespace
       subsection Fluid solver
         set Transport scheme = )" +
            transport + R"(
+        set Interface refinement = )" +
+           std::to_string(refinement) + R"(
       end
       subsection Output
         set Write fields = false
@@ -135,7 +141,8 @@ namespace
   }
 
   /// Moves the sample of @p prm_text with @p velocity for @p n_steps steps of
-  /// @p dt and checks it against @p exact at the end.
+  /// @p dt and checks it against @p exact at the end (errors in cells of
+  /// size @p h).
   void
   check_motion(const std::string &what,
                const std::string &prm_text,
@@ -144,7 +151,8 @@ namespace
                const double       dt,
                const Function<2> &exact,
                const double       surface_bound,
-               const double       level_set_bound)
+               const double       level_set_bound,
+               const double       h = cell)
   {
     deallog << what << std::endl;
     ParameterHandler prm;
@@ -160,10 +168,10 @@ namespace
                          std::abs(fluid.sample_volume() / initial_volume - 1),
                          1e-6);
     Testing::check_below("surface error / cell",
-                         fluid.surface_error(exact) / cell,
+                         fluid.surface_error(exact) / h,
                          surface_bound);
     Testing::check_below("signed-distance error within 3 cells / cell",
-                         fluid.level_set_error(exact, 3 * cell) / cell,
+                         fluid.level_set_error(exact, 3 * h) / h,
                          level_set_bound);
   }
 } // namespace
@@ -186,6 +194,21 @@ main(int argc, char **argv)
                TranslatedDisk(20 * dt),
                0.05,
                0.05);
+
+  // The same with one more level of cells near the surface, adapted after
+  // every step: the band follows the disk, refining ahead and coarsening
+  // behind it, and the fields go over to each new mesh (errors in the
+  // finer cells, R/32; the step is the same, 0.8 of them).
+  check_motion(
+    "disk translated by 8 cells, refined along its surface",
+    scene("ellipse", 2 * R, "translation-refined", "Crank-Nicolson", 1),
+    Translation(),
+    20,
+    dt,
+    TranslatedDisk(20 * dt),
+    0.05,
+    0.05,
+    cell / 2);
 
   // A quarter turn of the ellipse 100 um x 60 um in 40 steps (its tip
   // moves 0.6 cells a step).

@@ -42,6 +42,7 @@ namespace Spheroid
       double       max_interface_courant  = 1;
       bool         reinitialise_level_set = true;
       double       transport_theta        = 0.5; ///< 1/2 CN, 1 implicit Euler
+      unsigned int interface_refinement   = 0; ///< extra levels at the surface
       std::string  direct_solver          = "Amesos_Mumps";
     };
 
@@ -157,6 +158,23 @@ namespace Spheroid
       setup_scalars();
       void
       initialise_fields();
+      /// The smallest cell size and the positions of the level-set DoFs.
+      void
+      setup_mesh_data();
+      // Refinement along the surface (fluid_refinement.cc)
+      /// Flags the cells near the zero level set of @p level_set for
+      /// refinement and those far from it for coarsening; true if any flag
+      /// is left after p4est's balancing.
+      bool
+      flag_cells_near_surface(const Vector &level_set);
+      /// Refines along the surface of the initial fields, up to
+      /// Interface refinement levels, setting the fields up anew each time.
+      void
+      refine_initial_mesh();
+      /// Follows the surface of the accepted fields: refines, coarsens and
+      /// transfers the fields and the flow to the new mesh.
+      void
+      adapt_mesh();
       // Stokes (fluid_flow.cc)
       void
       assemble_flow(const Vector &previous_iterate);
@@ -278,8 +296,10 @@ namespace Spheroid
       /// Position of each owned level-set DoF (Q1: a vertex).
       std::vector<
         std::pair<dealii::types::global_dof_index, dealii::Point<dim>>>
-                   scalar_dof_positions;
-      double       initial_volume = 0;
+             scalar_dof_positions;
+      double initial_volume = 0;
+      /// Level of the uniform mesh that Interface refinement starts from.
+      unsigned int base_level = 0;
       FlowMeasures measures;
       unsigned int contact_iterations = 0;
     };

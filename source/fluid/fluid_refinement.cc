@@ -1,0 +1,155 @@
+// Adaptive refinement of the fluid's box along the sample's surface.
+//
+// The fluid's errors come from the smeared surface and are first order in
+// the size of the cells there (doc/fluid-model.md), so the cells near the
+// zero level set are refined Fluid solver/Interface refinement times below
+// the uniform mesh and coarsened again once the surface has moved on.  A
+// cell of k extra levels and size h_k is refined if the surface comes
+// within 3 h_k of it and coarsened if it is further than 8 h_k away (its
+// parent would be refined below 6 h_k: the gap keeps a cell from flipping
+// between the two from step to step); p4est keeps neighbours within one
+// level.  The surface moves less than a cell a step (the interface Courant
+// limit), so adapting after every accepted step keeps it inside the finest
+// band.  phi is a signed distance (reinitialisation), so |phi| is the
+// distance.
+
+#include <deal.II/distributed/solution_transfer.h>
+
+#include <spheroid/fluid/fluid_model.h>
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+namespace Spheroid
+{
+  namespace Fluid
+  {
+    using namespace dealii;
+
+    template <int dim>
+    bool
+    FluidModel<dim>::flag_cells_near_surface(const Vector &level_set)
+    {
+      const unsigned int finest = base_level + parameters.interface_refinement;
+      for (const auto &cell : scalar_dof_handler.active_cell_iterators())
+        if (cell->is_locally_owned())
+          {
+            double nearest  = std::numeric_limits<double>::max();
+            bool   negative = false, positive = false;
+            for (const unsigned int v : cell->vertex_indices())
+              {
+                const double phi = level_set(cell->vertex_dof_index(v, 0));
+                nearest          = std::min(nearest, std::abs(phi));
+                negative |= (phi < 0);
+                positive |= (phi > 0);
+              }
+            if (negative && positive)
+              nearest = 0;
+            const unsigned int level = cell->level();
+            const double       h     = cell->diameter() / std::sqrt(1. * dim);
+            if (level < finest && nearest < 3 * h)
+              cell->set_refine_flag();
+            else if (level > base_level && nearest > 8 * h)
+              cell->set_coarsen_flag();
+          }
+      context.triangulation.prepare_coarsening_and_refinement();
+
+      bool flagged = false;
+      for (const auto &cell : context.triangulation.active_cell_iterators())
+        if (cell->is_locally_owned() &&
+            (cell->refine_flag_set() || cell->coarsen_flag_set()))
+          flagged = true;
+      return Utilities::MPI::logical_or(flagged, context.mpi_communicator);
+    }
+
+
+
+    template <int dim>
+    void
+    FluidModel<dim>::refine_initial_mesh()
+    {
+      // Each pass refines the band once more; the fields are set up from
+      // the exact initial sample on the finer mesh.
+      for (unsigned int pass = 0; pass < parameters.interface_refinement;
+           ++pass)
+        {
+          if (!flag_cells_near_surface(fields.level_set))
+            break;
+          context.triangulation.execute_coarsening_and_refinement();
+          setup_flow();
+          setup_scalars();
+          setup_mesh_data();
+          initialise_fields();
+        }
+    }
+
+
+
+    template <int dim>
+    void
+    FluidModel<dim>::adapt_mesh()
+    {
+      TimerOutput::Scope scope(context.timer, "mesh adaptation");
+      if (!flag_cells_near_surface(fields.level_set))
+        return;
+
+      // The accepted fields and the flow (the next step's first iterate and,
+      // with inertia, its old velocity) go over to the new mesh.  Q1 and Q2
+      // interpolation to children, restriction to parents: the tensors at
+      // new nodes are means of positive definite ones, so they stay so.
+      std::vector<Vector *> scalars = {&fields.level_set,
+                                       &fields.maxwell_hoop,
+                                       &fields.total_hoop};
+      for (unsigned int c = 0; c < n_tensor_components; ++c)
+        {
+          scalars.push_back(&fields.maxwell[c]);
+          scalars.push_back(&fields.total[c]);
+        }
+      std::vector<Vector *> flows = {&flow_solution, &old_flow_solution};
+
+      parallel::distributed::SolutionTransfer<dim, Vector> scalar_transfer(
+        scalar_dof_handler),
+        flow_transfer(flow_dof_handler);
+      scalar_transfer.prepare_for_coarsening_and_refinement(
+        std::vector<const Vector *>(scalars.begin(), scalars.end()));
+      flow_transfer.prepare_for_coarsening_and_refinement(
+        std::vector<const Vector *>(flows.begin(), flows.end()));
+      context.triangulation.execute_coarsening_and_refinement();
+
+      setup_flow();
+      setup_scalars();
+      setup_mesh_data();
+
+      const MPI_Comm        comm = context.mpi_communicator;
+      std::vector<Vector>   scalar_values(scalars.size(),
+                                        Vector(scalar_owned, comm));
+      std::vector<Vector *> scalar_targets;
+      for (Vector &v : scalar_values)
+        scalar_targets.push_back(&v);
+      scalar_transfer.interpolate(scalar_targets);
+      for (unsigned int k = 0; k < scalars.size(); ++k)
+        {
+          scalar_constraints.distribute(scalar_values[k]);
+          scalars[k]->reinit(scalar_owned, scalar_relevant, comm);
+          *scalars[k] = scalar_values[k];
+        }
+
+      std::vector<Vector>   flow_values(flows.size(), Vector(flow_owned, comm));
+      std::vector<Vector *> flow_targets;
+      for (Vector &v : flow_values)
+        flow_targets.push_back(&v);
+      flow_transfer.interpolate(flow_targets);
+      for (unsigned int k = 0; k < flows.size(); ++k)
+        {
+          flow_constraints.distribute(flow_values[k]);
+          *flows[k] = flow_values[k];
+        }
+    }
+
+
+
+    template class FluidModel<2>;
+    template class FluidModel<3>;
+  } // namespace Fluid
+} // namespace Spheroid
