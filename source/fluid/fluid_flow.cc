@@ -364,15 +364,9 @@ namespace Spheroid
     FluidModel<dim>::is_cut(
       const typename DoFHandler<dim>::active_cell_iterator &scalar_cell) const
     {
-      bool negative = false, positive = false;
-      for (const unsigned int v : scalar_cell->vertex_indices())
-        {
-          const double phi =
-            transported.level_set(scalar_cell->vertex_dof_index(v, 0));
-          negative |= (phi < 0);
-          positive |= (phi > 0);
-        }
-      return negative && positive;
+      const auto [lowest, highest] =
+        vertex_range<dim>(scalar_cell, transported.level_set);
+      return lowest < 0 && highest > 0;
     }
 
 

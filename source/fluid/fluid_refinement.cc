@@ -15,6 +15,7 @@
 
 #include <deal.II/distributed/solution_transfer.h>
 
+#include <spheroid/fluid/field_tools.h>
 #include <spheroid/fluid/fluid_model.h>
 
 #include <algorithm>
@@ -35,17 +36,13 @@ namespace Spheroid
       for (const auto &cell : scalar_dof_handler.active_cell_iterators())
         if (cell->is_locally_owned())
           {
-            double nearest  = std::numeric_limits<double>::max();
-            bool   negative = false, positive = false;
-            for (const unsigned int v : cell->vertex_indices())
-              {
-                const double phi = level_set(cell->vertex_dof_index(v, 0));
-                nearest          = std::min(nearest, std::abs(phi));
-                negative |= (phi < 0);
-                positive |= (phi > 0);
-              }
-            if (negative && positive)
-              nearest = 0;
+            // The distance to the surface: 0 in a cut cell, else the
+            // smallest |phi| at the vertices.
+            const auto [lowest, highest] = vertex_range<dim>(cell, level_set);
+            const double nearest =
+              (lowest < 0 && highest > 0) ?
+                0. :
+                std::min(std::abs(lowest), std::abs(highest));
             const unsigned int level = cell->level();
             const double       h     = cell->diameter() / std::sqrt(1. * dim);
             if (level < finest && nearest < 3 * h)

@@ -435,16 +435,10 @@ namespace Spheroid
       for (const auto &cell : scalar_dof_handler.active_cell_iterators())
         if (cell->is_locally_owned())
           {
-            bool negative = false, positive = false;
-            for (const unsigned int v : cell->vertex_indices())
-              {
-                const double phi = level_set(cell->vertex_dof_index(v, 0));
-                negative |= (phi < 0);
-                positive |= (phi >= 0);
-              }
-            if (!negative)
+            const auto [lowest, highest] = vertex_range<dim>(cell, level_set);
+            if (!(lowest < 0))
               continue;
-            if (!positive)
+            if (!(highest >= 0))
               {
                 if (!geometry.is_axisymmetric())
                   volume += cell->measure();
@@ -680,14 +674,8 @@ namespace Spheroid
       for (const auto &cell : scalar_dof_handler.active_cell_iterators())
         if (cell->is_locally_owned())
           {
-            bool negative = false, positive = false;
-            for (const unsigned int v : cell->vertex_indices())
-              {
-                const double phi = level_set(cell->vertex_dof_index(v, 0));
-                negative |= (phi < 0);
-                positive |= (phi > 0);
-              }
-            if (!(negative && positive))
+            const auto [lowest, highest] = vertex_range<dim>(cell, level_set);
+            if (!(lowest < 0 && highest > 0))
               continue;
             generator.generate(cell);
             const NonMatching::ImmersedSurfaceQuadrature<dim> &surface =

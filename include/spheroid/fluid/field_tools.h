@@ -9,8 +9,11 @@
 #include <spheroid/core/embedded_tensors.h>
 #include <spheroid/fluid/fluid_law.h>
 
+#include <algorithm>
 #include <array>
 #include <cmath>
+#include <limits>
+#include <utility>
 #include <vector>
 
 namespace Spheroid
@@ -55,6 +58,26 @@ namespace Spheroid
         t[dealii::SymmetricTensor<2, dim>::unrolled_to_component_indices(c)] =
           values[c][q];
       return t;
+    }
+
+    /// Smallest and largest value of the Q1 field @p level_set at the
+    /// vertices of @p cell: its zero level set cuts the cell if the first is
+    /// negative and the second positive.
+    template <int dim, class VectorType>
+    std::pair<double, double>
+    vertex_range(
+      const typename dealii::DoFHandler<dim>::active_cell_iterator &cell,
+      const VectorType                                             &level_set)
+    {
+      double lowest  = std::numeric_limits<double>::max();
+      double highest = std::numeric_limits<double>::lowest();
+      for (const unsigned int v : cell->vertex_indices())
+        {
+          const double phi = level_set(cell->vertex_dof_index(v, 0));
+          lowest           = std::min(lowest, phi);
+          highest          = std::max(highest, phi);
+        }
+      return {lowest, highest};
     }
 
     /// The cell of @p other (on the same mesh) that is @p cell.
