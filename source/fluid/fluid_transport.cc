@@ -29,7 +29,7 @@ namespace Spheroid
 
     namespace
     {
-      /// SUPG parameter of implicit Euler for advection with speed |u| on a
+      /// SUPG parameter of a time step for advection with speed |u| on a
       /// cell of size h.
       template <int dim>
       double

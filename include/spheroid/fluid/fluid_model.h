@@ -84,11 +84,12 @@ namespace Spheroid
      *      penalty law (push, never pull; frictionless or sticking), iterated
      *      to a fixed active set; in the plate regions a penalty forcing that
      *      keeps the ambient medium from flowing through the plates;
-     *   2. transport of phi, A1, B with that velocity (implicit Euler, SUPG);
+     *   2. transport of phi, A1, B with that velocity (Crank-Nicolson, SUPG);
      *   3. the tensors' local update at the nodes (FluidLaw::updated_tensors)
      *      with the sample's velocity gradient lumped to each node;
      *   4. a constant shift of phi that restores the sample volume, and phi
-     *      reinitialised to a signed distance away from the surface.
+     *      reinitialised to a signed distance away from the surface;
+     * then, with Interface refinement, the mesh follows the surface.
      * See doc/fluid-model.md.
      */
     template <int dim>
