@@ -5,6 +5,8 @@
 #include <deal.II/base/function.h>
 #include <deal.II/base/utilities.h>
 #include <deal.II/dofs/dof_tools.h>
+#include <deal.II/fe/fe_dgp.h>
+#include <deal.II/fe/fe_q.h>
 #include <deal.II/lac/sparsity_tools.h>
 #include <deal.II/lac/trilinos_sparsity_pattern.h>
 #include <deal.II/numerics/data_out.h>
@@ -66,6 +68,14 @@ namespace Spheroid
                         "from its zero level set at the vertices of the "
                         "cells that level set does not cut (the cut cells "
                         "keep theirs, so the surface does not move).");
+      prm.declare_entry("Extend tensors",
+                        "true",
+                        Patterns::Bool(),
+                        "After every step, give the nodes outside the sample "
+                        "the elastic tensors of the nearest sample node on its "
+                        "surface, so that the transport does not smear a jump "
+                        "to the tensors at rest into the sample; false keeps "
+                        "them at rest outside.");
       prm.declare_entry("Interface refinement",
                         "0",
                         Patterns::Integer(0, 6),
@@ -74,6 +84,16 @@ namespace Spheroid
                         "coarsened again once the surface has left them; 0 "
                         "keeps the uniform mesh of Geometry/Global "
                         "refinement.");
+      prm.declare_entry("Pressure element",
+                        "discontinuous linear",
+                        Patterns::Selection(
+                          "discontinuous linear|continuous linear"),
+                        "Pressure of the Q2 velocity: discontinuous linear "
+                        "(Q2-P1disc: the pressure may jump between cells, "
+                        "the mass balance holds cell by cell) or continuous "
+                        "linear (Taylor-Hood Q2-Q1, which smears the "
+                        "pressure's jump at the sample's surface over the "
+                        "cells around it).");
       prm.declare_entry("Direct solver",
                         "Amesos_Mumps",
                         Patterns::Selection("Amesos_Mumps|Amesos_Klu"),
@@ -96,6 +116,9 @@ namespace Spheroid
       direct_solver          = prm.get("Direct solver");
       reinitialise_level_set = prm.get_bool("Reinitialise level set");
       interface_refinement   = prm.get_integer("Interface refinement");
+      extend_tensors         = prm.get_bool("Extend tensors");
+      discontinuous_pressure =
+        (prm.get("Pressure element") == "discontinuous linear");
       transport_theta =
         (prm.get("Transport scheme") == "Crank-Nicolson" ? 0.5 : 1.);
       prm.leave_subsection();
@@ -121,6 +144,16 @@ namespace Spheroid
         parameters.parse_parameters(prm);
         return parameters;
       }
+
+      /// The pressure's finite element of Fluid solver/Pressure element.
+      template <int dim>
+      std::unique_ptr<FiniteElement<dim>>
+      pressure_element(const bool discontinuous)
+      {
+        if (discontinuous)
+          return std::make_unique<FE_DGP<dim>>(1);
+        return std::make_unique<FE_Q<dim>>(1);
+      }
     } // namespace
 
 
@@ -131,7 +164,10 @@ namespace Spheroid
       : context(context)
       , parameters(parsed_parameters(prm))
       , law(context.material)
-      , flow_fe(FE_Q<dim>(2), dim, FE_Q<dim>(1), 1)
+      , flow_fe(FE_Q<dim>(2),
+                dim,
+                *pressure_element<dim>(parameters.discontinuous_pressure),
+                1)
       , flow_dof_handler(context.triangulation)
       , scalar_fe(1)
       , scalar_dof_handler(context.triangulation)
@@ -164,8 +200,11 @@ namespace Spheroid
       const types::global_dof_index n_scalar = scalar_dof_handler.n_dofs();
       context.pcout << "fluid model: "
                     << context.triangulation.n_global_active_cells()
-                    << " cells, " << n_flow << " flow DoFs (Q2-Q1), "
-                    << n_scalar << " DoFs per scalar field (Q1: level set and "
+                    << " cells, " << n_flow << " flow DoFs ("
+                    << (parameters.discontinuous_pressure ? "Q2-P1disc" :
+                                                            "Q2-Q1")
+                    << "), " << n_scalar
+                    << " DoFs per scalar field (Q1: level set and "
                     << 2 * (n_tensor_components +
                             (context.geometry.is_axisymmetric() ? 1 : 0))
                     << " tensor components)" << std::endl;
@@ -408,6 +447,8 @@ namespace Spheroid
       restore_volume(new_fields.level_set);
       if (parameters.reinitialise_level_set)
         reinitialise(new_fields.level_set);
+      if (parameters.extend_tensors)
+        extend_tensors(new_fields);
 
       const auto [lowest, highest] = tensor_eigenvalue_range(new_fields);
       if (!(lowest > 0) || !std::isfinite(highest))

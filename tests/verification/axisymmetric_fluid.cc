@@ -4,16 +4,17 @@
 // fluid law (uniaxial compression of the 3D law) through the compression
 // and the hold (96 s), on cells of R/16.
 //
-// The bounds are guards, not the accuracy the fluid issue asks for (2 %):
-// - the first 12 s (18 % of the height), 4 % of the force at 12 s: it
+// The bounds are guards of this coarse mesh, not the accuracy the fluid
+// issue asks for (2 %, checked with refinement at the surface in
+// homogeneous_fluid_refined):
+// - the first 12 s (18 % of the height), 2 % of the force at 12 s: it
 //   guards the hoop terms (dropping v_r/r from div v or D changes the force
-//   by far more); measured 3.5 %, 2.1 % on R/32, from steps where the
-//   surface at a plate crosses a row of vertices;
-// - the whole run, 10 % of the peak (measured 8.3 %, late in the
-//   compression where contact events make the force jump), and the force
-//   at the end of the hold, where only the spring is left, 13 % low at most
-//   (measured 11.7 %; 6.8 % on R/32: the error is first order in h, the
-//   smeared interface's; doc/fluid-model.md).
+//   by far more); measured 1.5 %;
+// - the whole run, 4.5 % of the peak (measured 3.7 %, late in the
+//   compression), and the force at the end of the hold, where only the
+//   spring is left, 7 % low at most (measured 5.9 %; with the continuous
+//   pressure of Taylor-Hood it was 11.7 %; the error is first order in the
+//   size of the cells at the surface, doc/fluid-model.md).
 //
 // It also checks the paper's eq. 21, the stress -p I + tau integrated over
 // the mid-plane section (column section_force), against the plates'
@@ -74,15 +75,15 @@ main(int argc, char **argv)
                        Testing::max_difference(early_force,
                                                early_exact,
                                                early_exact.back()),
-                       4e-2);
+                       2e-2);
 
   const double peak = *std::max_element(exact.begin(), exact.end());
   Testing::check_below("max force error / peak force",
                        Testing::max_difference(force, exact, peak),
-                       0.1);
+                       4.5e-2);
   Testing::check_below("force deficit at 96 s",
                        1 - force.back() / exact.back(),
-                       0.13);
+                       7e-2);
   Testing::check_below("max height error / initial height",
                        Testing::max_difference(height,
                                                run.exact_height,

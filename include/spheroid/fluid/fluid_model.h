@@ -41,7 +41,9 @@ namespace Spheroid
       unsigned int max_contact_iterations = 12;
       double       max_interface_courant  = 1;
       bool         reinitialise_level_set = true;
-      double       transport_theta        = 0.5; ///< 1/2 CN, 1 implicit Euler
+      bool         extend_tensors         = true;
+      bool         discontinuous_pressure = true; ///< Q2-P1disc, else Q2-Q1
+      double       transport_theta        = 0.5;  ///< 1/2 CN, 1 implicit Euler
       unsigned int interface_refinement   = 0; ///< extra levels at the surface
       std::string  direct_solver          = "Amesos_Mumps";
     };
@@ -73,7 +75,8 @@ namespace Spheroid
      * The Eulerian viscoelastic fluid with a free surface (FluidLaw) on a
      * fixed box around the sample.
      *
-     * Unknowns: velocity and pressure (Taylor-Hood Q2-Q1) of creeping flow;
+     * Unknowns: velocity and pressure (Q2-P1disc, or Taylor-Hood Q2-Q1) of
+     * creeping flow;
      * on one Q1 space the level set phi (sample where phi < 0) and the
      * components of the elastic tensors A1 and B.  A step from t_n to
      * t_n+1:
@@ -89,6 +92,7 @@ namespace Spheroid
      *      with the sample's velocity gradient lumped to each node;
      *   4. a constant shift of phi that restores the sample volume, and phi
      *      reinitialised to a signed distance away from the surface;
+     *   5. the tensors continued outside the sample from its surface;
      * then, with Interface refinement, the mesh follows the surface.
      * See doc/fluid-model.md.
      */
@@ -232,6 +236,10 @@ namespace Spheroid
       /// from the cells that level set cuts.
       void
       reinitialise(Vector &level_set) const;
+      /// The tensors at the nodes outside the sample set to those of the
+      /// nearest sample node of a cut cell (fluid_extension.cc).
+      void
+      extend_tensors(ScalarFields &f) const;
       /// Lowest and highest coordinate @p direction of the sample.
       std::pair<double, double>
       interface_extent(const Vector      &level_set,
