@@ -3,8 +3,9 @@
 // The tensors are fields on the whole box, but only the sample's values
 // mean anything.  If the ambient nodes kept the tensors at rest, the fields
 // would jump at the surface, and the transport would carry that jump with
-// the moving surface and smear it, a little every step, into the sample:
-// on the homogeneous cylinder this was most of the hold force's deficit.
+// the moving surface and smear it, a little every step, into the sample
+// (on the homogeneous cylinder that cost 0.7 % of the hold force on cells
+// of R/16, doc/fluid-model.md).
 // So after each step every node outside the sample takes the tensors of the
 // nearest sample node of a cut cell: a constant continuation along the
 // surface's normal, as level-set methods do for the velocity.
