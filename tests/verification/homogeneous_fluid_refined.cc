@@ -1,21 +1,22 @@
-// The fluid's accuracy over the whole protocol: the homogeneous cylinder
-// between frictionless plates (axisymmetric, radius 100 um, height 200 um)
-// through the compression to 36 s, the hold to 96 s and the slow release to
-// 132 s, against the exact solution of the fluid's law.
+// The fluid's accuracy over the whole protocol, the 2 % that the fluid
+// issue asks for: the homogeneous cylinder between frictionless plates
+// (axisymmetric, radius 100 um, height 200 um) through the compression to
+// 36 s, the hold to 96 s and the slow release to 132 s, against the exact
+// solution of the fluid's law.
 //
 // The fluid's error is first order in the size of the cells at the sample's
-// surface (doc/fluid-model.md): R/16 cells in the bulk and two levels of
-// refinement along the surface (R/64 there).  Measured: the largest force
-// error 2.3 % of the peak, at the end of the compression (asserted: 2.5 %;
-// the fluid issue asks for 2 %, which this mesh does not reach yet there),
-// 1.2 % at the end of the hold; heights within 0.6 % of the initial height
-// (asserted: 1 %); eq. 21 within 0.8 % of the largest force (asserted:
-// 1 %).
+// surface and, at the end of the compression, in the time step
+// (doc/fluid-model.md): R/16 cells in the bulk, two levels of refinement
+// along the surface (R/64 there) and dt = 0.25 s.  Measured: the largest
+// force error 1.3 % of the peak, at the end of the compression (asserted:
+// 2 %; with dt = 0.5 s it is 2.3 %), 1.1 % at the end of the hold; heights
+// within 0.35 % of the initial height (asserted: 1 %); eq. 21 within 0.4 %
+// of the largest force (asserted: 1 %).
 //
 // The ambient medium's viscosity is small here because in the slow release
 // the medium that must flow into the opening gap between plate and sample
 // pulls on the plate: with 10 Pa s that suction reached 14 % of the peak
-// force, with 0.1 Pa s it is 0.2 %.  It takes several minutes;
+// force, with 0.1 Pa s it is 0.2 %.  It takes about 8 minutes;
 // verification/axisymmetric_fluid checks the same cylinder on the
 // unrefined mesh in a fraction of that.
 
@@ -57,13 +58,16 @@ main(int argc, char **argv)
         set Release = slow
         set End time = 132
       end
+      subsection Time stepping
+        set Time step = 0.25
+      end
       subsection Output
         set Write fields = false
       end
     )",
                                    false,
                                    numbers::PI * R * R,
-                                   2.5e-2,
+                                   2e-2,
                                    1e-2);
   Testing::check_below("max |section force - force| / largest force",
                        Testing::max_difference(
