@@ -89,15 +89,6 @@ main(int argc, char **argv)
                                                run.exact_height,
                                                run.initial_height),
                        2e-2);
-  const std::vector<double> &change = run.statistics.column("volume_change");
-  Testing::check_below(
-    "max |volume change|",
-    Testing::max_difference(change, std::vector<double>(change.size(), 0.), 1.),
-    1e-3);
-  Testing::check_below(
-    "max |section force - force| / largest force",
-    Testing::max_difference(run.statistics.column("section_force"),
-                            force,
-                            *std::max_element(force.begin(), force.end())),
-    1e-2);
+  Testing::check_volume_kept(run.statistics, 1e-3);
+  Testing::check_section_force(run.statistics, 1e-2);
 }

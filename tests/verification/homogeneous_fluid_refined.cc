@@ -69,11 +69,5 @@ main(int argc, char **argv)
                                    numbers::PI * R * R,
                                    2e-2,
                                    1e-2);
-  Testing::check_below("max |section force - force| / largest force",
-                       Testing::max_difference(
-                         statistics.column("section_force"),
-                         statistics.column("force"),
-                         *std::max_element(statistics.column("force").begin(),
-                                           statistics.column("force").end())),
-                       1e-2);
+  Testing::check_section_force(statistics, 1e-2);
 }

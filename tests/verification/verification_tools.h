@@ -153,6 +153,36 @@ namespace Testing
     return result;
   }
 
+  /// Largest |volume_change| of a run, checked against @p bound under the
+  /// name @p what (an area in plane strain).
+  inline void
+  check_volume_kept(const Spheroid::IO::StatisticsData &statistics,
+                    const double                        bound,
+                    const std::string &what = "max |volume change|")
+  {
+    const std::vector<double> &change = statistics.column("volume_change");
+    check_below(what,
+                max_difference(change,
+                               std::vector<double>(change.size(), 0.),
+                               1.),
+                bound);
+  }
+
+  /// The fluid's two measures of the plate force, the paper's eq. 21 on the
+  /// mid-plane section (column section_force) and the plates' reaction
+  /// (column force): their largest difference over the largest force.
+  inline void
+  check_section_force(const Spheroid::IO::StatisticsData &statistics,
+                      const double                        bound)
+  {
+    const std::vector<double> &force = statistics.column("force");
+    check_below("max |section force - force| / largest force",
+                max_difference(statistics.column("section_force"),
+                               force,
+                               *std::max_element(force.begin(), force.end())),
+                bound);
+  }
+
   /// Compares a homogeneous compression run with the exact solution: force
   /// error relative to the peak force, height error relative to the initial
   /// height, volume change.  Returns the run's statistics.
@@ -181,12 +211,7 @@ namespace Testing
                                run.exact_height,
                                run.initial_height),
                 height_bound);
-    const std::vector<double> &change = statistics.column("volume_change");
-    check_below("max |volume change|",
-                max_difference(change,
-                               std::vector<double>(change.size(), 0.),
-                               1.),
-                1e-3);
+    check_volume_kept(statistics, 1e-3);
     return statistics;
   }
 } // namespace Testing
