@@ -4,6 +4,7 @@
 
 #include <deal.II/base/function.h>
 #include <deal.II/base/utilities.h>
+#include <deal.II/dofs/dof_renumbering.h>
 #include <deal.II/dofs/dof_tools.h>
 #include <deal.II/fe/fe_dgp.h>
 #include <deal.II/fe/fe_q.h>
@@ -98,7 +99,28 @@ namespace Spheroid
                         "Amesos_Mumps",
                         Patterns::Selection("Amesos_Mumps|Amesos_Klu"),
                         "Parallel sparse direct solver (Trilinos Amesos) for "
-                        "the Stokes and transport systems.");
+                        "the transport systems, and for the Stokes system "
+                        "when Stokes solver = direct.");
+      prm.declare_entry("Stokes solver",
+                        "direct",
+                        Patterns::Selection("direct|iterative"),
+                        "direct: factorise the Stokes system (Direct solver); "
+                        "iterative: FGMRES with a block preconditioner "
+                        "(multigrid on the velocity, scaled BFBt for the "
+                        "pressure; needs Pressure element = discontinuous "
+                        "linear), for 3D meshes the direct solver cannot "
+                        "afford (doc/fluid-model.md).");
+      prm.declare_entry("Stokes solver tolerance",
+                        "1e-8",
+                        Patterns::Double(1e-14, 1e-2),
+                        "Iterative Stokes solver: reduction of the residual "
+                        "of the scaled system, relative to its right-hand "
+                        "side.");
+      prm.declare_entry("Maximum Stokes solver iterations",
+                        "300",
+                        Patterns::Integer(10, 10000),
+                        "Iterative Stokes solver: FGMRES iterations before "
+                        "the step counts as failed (and is cut).");
       prm.leave_subsection();
     }
 
@@ -113,7 +135,11 @@ namespace Spheroid
       max_contact_iterations = prm.get_integer("Maximum contact iterations");
       max_interface_courant =
         prm.get_double("Maximum interface Courant number");
-      direct_solver          = prm.get("Direct solver");
+      direct_solver    = prm.get("Direct solver");
+      iterative_stokes = (prm.get("Stokes solver") == "iterative");
+      stokes_tolerance = prm.get_double("Stokes solver tolerance");
+      max_stokes_iterations =
+        prm.get_integer("Maximum Stokes solver iterations");
       reinitialise_level_set = prm.get_bool("Reinitialise level set");
       interface_refinement   = prm.get_integer("Interface refinement");
       extend_tensors         = prm.get_bool("Extend tensors");
@@ -173,11 +199,18 @@ namespace Spheroid
       , scalar_dof_handler(context.triangulation)
       , quadrature(3)
       , flow_solver(parameters.direct_solver, "Fluid solver/Direct solver")
+      , iterative_flow_solver(parameters.stokes_tolerance,
+                              parameters.max_stokes_iterations)
       , transport_solver(parameters.direct_solver, "Fluid solver/Direct solver")
     {
       AssertThrow(context.material.beta < 1,
                   ExcMessage("Material/Beta must be below 1 for the fluid "
                              "model."));
+      AssertThrow(!parameters.iterative_stokes ||
+                    parameters.discontinuous_pressure,
+                  ExcMessage("Fluid solver/Stokes solver = iterative needs "
+                             "Fluid solver/Pressure element = discontinuous "
+                             "linear."));
     }
 
 
@@ -242,6 +275,29 @@ namespace Spheroid
       flow_solver.reset();
       const MPI_Comm comm = context.mpi_communicator;
       flow_dof_handler.distribute_dofs(flow_fe);
+      if (parameters.iterative_stokes)
+        {
+          // Velocity first, then pressure: the iterative solver works on
+          // the two blocks.
+          std::vector<unsigned int> block_of_component(dim + 1, 0);
+          block_of_component[dim] = 1;
+          DoFRenumbering::component_wise(flow_dof_handler, block_of_component);
+          const std::vector<types::global_dof_index> block_sizes =
+            DoFTools::count_dofs_per_fe_block(flow_dof_handler,
+                                              block_of_component);
+          const IndexSet owned = flow_dof_handler.locally_owned_dofs();
+          const types::global_dof_index  n_u = block_sizes[0];
+          std::vector<std::vector<bool>> constant_modes;
+          ComponentMask                  velocity(dim + 1, true);
+          velocity.set(dim, false);
+          DoFTools::extract_constant_modes(flow_dof_handler,
+                                           velocity,
+                                           constant_modes);
+          iterative_flow_solver.reinit(owned.get_view(0, n_u),
+                                       owned.get_view(n_u, owned.size()),
+                                       constant_modes,
+                                       comm);
+        }
       flow_owned = flow_dof_handler.locally_owned_dofs();
       DoFTools::extract_locally_relevant_dofs(flow_dof_handler, flow_relevant);
 
@@ -394,6 +450,7 @@ namespace Spheroid
 
       //    Iterated until the set of pushed sample points is fixed.
       Vector previous(flow_solution);
+      krylov_iterations = 0;
       for (contact_iterations = 1;; ++contact_iterations)
         {
           assemble_flow(previous);
@@ -401,7 +458,30 @@ namespace Spheroid
             break;
           {
             TimerOutput::Scope scope(context.timer, "flow solve");
-            flow_solver.solve(flow_matrix, flow_owned_solution, flow_rhs);
+            if (parameters.iterative_stokes)
+              {
+                // The last iterate (or step) is the initial guess.
+                flow_owned_solution = flow_solution;
+                const StokesSolver::Report report =
+                  iterative_flow_solver.solve(flow_matrix,
+                                              flow_owned_solution,
+                                              flow_rhs);
+                krylov_iterations += report.iterations;
+
+                if (!report.converged)
+                  {
+                    std::ostringstream message;
+                    message << "the iterative Stokes solver reached only "
+                            << std::setprecision(3) << report.relative_residual
+                            << " in " << report.iterations
+                            << " iterations (Fluid solver/Maximum Stokes "
+                               "solver iterations)";
+                    status.summary = message.str();
+                    return status;
+                  }
+              }
+            else
+              flow_solver.solve(flow_matrix, flow_owned_solution, flow_rhs);
           }
           flow_constraints.distribute(flow_owned_solution);
           previous      = flow_solution;
@@ -459,6 +539,9 @@ namespace Spheroid
       status.converged = true;
       status.summary =
         "Stokes solves " + std::to_string(status.n_linear_iterations) +
+        (parameters.iterative_stokes ?
+           " (" + std::to_string(krylov_iterations) + " FGMRES iterations)" :
+           std::string()) +
         ", pushed surface points " + std::to_string(measures.active_points);
       return status;
     }
@@ -530,6 +613,8 @@ namespace Spheroid
       statistics.add_value("max_sample_speed", flow.largest_speed);
       statistics.add_value("sample_velocity", flow.mean_vertical_velocity);
       statistics.add_value("dofs", flow_dof_handler.n_dofs());
+      if (parameters.iterative_stokes)
+        statistics.add_value("krylov_iterations", krylov_iterations);
     }
 
 

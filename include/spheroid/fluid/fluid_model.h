@@ -19,6 +19,7 @@
 #include <spheroid/core/physics_model.h>
 #include <spheroid/core/simulation_context.h>
 #include <spheroid/fluid/fluid_law.h>
+#include <spheroid/fluid/stokes_solver.h>
 
 #include <string>
 #include <vector>
@@ -46,6 +47,10 @@ namespace Spheroid
       double       transport_theta        = 0.5;  ///< 1/2 CN, 1 implicit Euler
       unsigned int interface_refinement   = 0; ///< extra levels at the surface
       std::string  direct_solver          = "Amesos_Mumps";
+      /// Stokes solves by FGMRES with a block preconditioner, else direct.
+      bool         iterative_stokes      = false;
+      double       stokes_tolerance      = 1e-8;
+      unsigned int max_stokes_iterations = 300;
     };
 
     /// Measures of the flow state last assembled.
@@ -286,6 +291,9 @@ namespace Spheroid
       Vector       flow_solution; ///< velocity and pressure at t_n+1, ghosted
       Vector       old_flow_solution; ///< at t_n, ghosted
       DirectSolver flow_solver;
+      StokesSolver iterative_flow_solver;
+      /// FGMRES iterations of the iterative Stokes solves in the last step.
+      unsigned int krylov_iterations = 0;
 
       dealii::TrilinosWrappers::SparseMatrix transport_matrix;
       Vector                                 transport_rhs;

@@ -1,0 +1,533 @@
+#include <deal.II/base/exceptions.h>
+#include <deal.II/base/utilities.h>
+
+#include <deal.II/lac/solver_cg.h>
+#include <deal.II/lac/solver_control.h>
+#include <deal.II/lac/solver_gmres.h>
+#include <deal.II/lac/trilinos_index_access.h>
+#include <deal.II/lac/trilinos_sparsity_pattern.h>
+
+#include <spheroid/fluid/stokes_solver.h>
+
+#include <cmath>
+
+namespace Spheroid
+{
+  namespace Fluid
+  {
+    using namespace dealii;
+
+    namespace
+    {
+      /// The scaled system and the scaled preconditioner as the two
+      /// operators the Krylov method asks for.
+      struct ScaledSystem
+      {
+        const StokesSolver &solver;
+        void
+        vmult(TrilinosWrappers::MPI::Vector       &dst,
+              const TrilinosWrappers::MPI::Vector &src) const
+        {
+          solver.vmult(dst, src);
+        }
+      };
+
+      struct ScaledPreconditioner
+      {
+        const StokesSolver &solver;
+        void
+        vmult(TrilinosWrappers::MPI::Vector       &dst,
+              const TrilinosWrappers::MPI::Vector &src) const
+        {
+          solver.precondition(dst, src);
+        }
+      };
+
+      /// dst_i = a_i b_i on the local entries.
+      void
+      scale(TrilinosWrappers::MPI::Vector       &dst,
+            const TrilinosWrappers::MPI::Vector &a,
+            const TrilinosWrappers::MPI::Vector &b)
+      {
+        double       *d = dst.begin();
+        const double *x = a.begin();
+        const double *y = b.begin();
+        for (unsigned int i = 0; i < dst.locally_owned_size(); ++i)
+          d[i] = x[i] * y[i];
+      }
+
+      /// The multigrid settings of both blocks.
+      TrilinosWrappers::PreconditionAMG::AdditionalData
+      multigrid_data(const bool quadratic)
+      {
+        TrilinosWrappers::PreconditionAMG::AdditionalData data;
+        data.elliptic              = true;
+        data.higher_order_elements = quadratic;
+        data.smoother_sweeps       = 2;
+        data.aggregation_threshold = 0.02;
+        return data;
+      }
+    } // namespace
+
+
+
+    StokesSolver::StokesSolver(const double       tolerance,
+                               const unsigned int max_iterations)
+      : tolerance(tolerance)
+      , max_iterations(max_iterations)
+      , comm(MPI_COMM_SELF)
+    {}
+
+
+
+    void
+    StokesSolver::reinit(const IndexSet                       &velocity,
+                         const IndexSet                       &pressure,
+                         const std::vector<std::vector<bool>> &modes,
+                         const MPI_Comm                        communicator)
+    {
+      velocity_owned = velocity;
+      pressure_owned = pressure;
+      constant_modes = modes;
+      comm           = communicator;
+      reset();
+    }
+
+
+
+    void
+    StokesSolver::reset()
+    {
+      patterns_made = false;
+      system        = nullptr;
+    }
+
+
+
+    void
+    StokesSolver::make_block_patterns(const Matrix &matrix)
+    {
+      // The full system is numbered velocity first: block index = full
+      // index for the velocity, full index - n_u for the pressure.
+      const types::global_dof_index        n_u      = velocity_owned.size();
+      const Epetra_CrsMatrix              &epetra   = matrix.trilinos_matrix();
+      const Epetra_Map                    &full_map = epetra.RowMap();
+      TrilinosWrappers::SparsityPattern    velocity_pattern(velocity_owned,
+                                                         velocity_owned,
+                                                         comm);
+      TrilinosWrappers::SparsityPattern    gradient_pattern(velocity_owned,
+                                                         pressure_owned,
+                                                         comm);
+      TrilinosWrappers::SparsityPattern    divergence_pattern(pressure_owned,
+                                                           velocity_owned,
+                                                           comm);
+      std::vector<types::global_dof_index> velocity_columns, pressure_columns;
+      for (int row = 0; row < epetra.NumMyRows(); ++row)
+        {
+          int     n_entries;
+          double *values;
+          int    *columns;
+          epetra.ExtractMyRowView(row, n_entries, values, columns);
+          const types::global_dof_index global_row =
+            TrilinosWrappers::global_index(full_map, row);
+          velocity_columns.clear();
+          pressure_columns.clear();
+          for (int k = 0; k < n_entries; ++k)
+            {
+              const types::global_dof_index column =
+                TrilinosWrappers::global_index(epetra.ColMap(), columns[k]);
+              if (column < n_u)
+                velocity_columns.push_back(column);
+              else
+                pressure_columns.push_back(column - n_u);
+            }
+          if (global_row < n_u)
+            {
+              velocity_pattern.add_entries(global_row,
+                                           velocity_columns.begin(),
+                                           velocity_columns.end());
+              gradient_pattern.add_entries(global_row,
+                                           pressure_columns.begin(),
+                                           pressure_columns.end());
+            }
+          else
+            divergence_pattern.add_entries(global_row - n_u,
+                                           velocity_columns.begin(),
+                                           velocity_columns.end());
+        }
+      velocity_pattern.compress();
+      gradient_pattern.compress();
+      divergence_pattern.compress();
+      velocity_block.reinit(velocity_pattern);
+      gradient_block.reinit(gradient_pattern);
+      divergence_block.reinit(divergence_pattern);
+
+      velocity_in_full.clear();
+      pressure_in_full.clear();
+      for (const types::global_dof_index i : velocity_owned)
+        velocity_in_full.push_back(full_map.LID(static_cast<int>(i)));
+      for (const types::global_dof_index i : pressure_owned)
+        pressure_in_full.push_back(full_map.LID(static_cast<int>(i + n_u)));
+
+      inverse_velocity_diagonal.reinit(velocity_owned, comm);
+      velocity_tmp.reinit(velocity_owned, comm);
+      velocity_tmp2.reinit(velocity_owned, comm);
+      pressure_tmp.reinit(pressure_owned, comm);
+      pressure_tmp2.reinit(pressure_owned, comm);
+      patterns_made = true;
+    }
+
+
+
+    void
+    StokesSolver::copy_blocks(const Matrix &matrix)
+    {
+      const types::global_dof_index n_u      = velocity_owned.size();
+      const Epetra_CrsMatrix       &epetra   = matrix.trilinos_matrix();
+      const Epetra_Map             &full_map = epetra.RowMap();
+      velocity_block                         = 0;
+      gradient_block                         = 0;
+      divergence_block                       = 0;
+      std::vector<types::global_dof_index> velocity_columns, pressure_columns;
+      std::vector<double>                  velocity_values, pressure_values;
+      double                               largest_pressure_entry = 0;
+      for (int row = 0; row < epetra.NumMyRows(); ++row)
+        {
+          int     n_entries;
+          double *values;
+          int    *columns;
+          epetra.ExtractMyRowView(row, n_entries, values, columns);
+          const types::global_dof_index global_row =
+            TrilinosWrappers::global_index(full_map, row);
+          velocity_columns.clear();
+          pressure_columns.clear();
+          velocity_values.clear();
+          pressure_values.clear();
+          for (int k = 0; k < n_entries; ++k)
+            {
+              const types::global_dof_index column =
+                TrilinosWrappers::global_index(epetra.ColMap(), columns[k]);
+              if (column < n_u)
+                {
+                  velocity_columns.push_back(column);
+                  velocity_values.push_back(values[k]);
+                }
+              else
+                {
+                  pressure_columns.push_back(column - n_u);
+                  pressure_values.push_back(values[k]);
+                }
+            }
+          if (global_row < n_u)
+            {
+              velocity_block.set(global_row,
+                                 velocity_columns.size(),
+                                 velocity_columns.data(),
+                                 velocity_values.data());
+              gradient_block.set(global_row,
+                                 pressure_columns.size(),
+                                 pressure_columns.data(),
+                                 pressure_values.data());
+            }
+          else
+            {
+              divergence_block.set(global_row - n_u,
+                                   velocity_columns.size(),
+                                   velocity_columns.data(),
+                                   velocity_values.data());
+              for (const double value : pressure_values)
+                largest_pressure_entry =
+                  std::max(largest_pressure_entry, std::abs(value));
+            }
+        }
+      velocity_block.compress(VectorOperation::insert);
+      gradient_block.compress(VectorOperation::insert);
+      divergence_block.compress(VectorOperation::insert);
+      AssertThrow(Utilities::MPI::max(largest_pressure_entry, comm) == 0,
+                  ExcMessage("The iterative Stokes solver needs a zero "
+                             "pressure block (Fluid solver/Pressure element "
+                             "= discontinuous linear)."));
+    }
+
+
+
+    void
+    StokesSolver::copy_with_standard_columns(const Matrix &product,
+                                             Matrix       &result) const
+    {
+      // The product's column map is in the order the multiplication found
+      // the columns.  ML reads local column indices as if the first ones
+      // were the local rows, in order: on the product it built a multigrid
+      // of a permuted matrix, whose cycle reduced the residual by 0.5 %
+      // (and CG needed 90 iterations a solve).  A pattern made by deal.II
+      // has the usual column map.
+      const Epetra_CrsMatrix              &epetra = product.trilinos_matrix();
+      TrilinosWrappers::SparsityPattern    pattern(pressure_owned,
+                                                pressure_owned,
+                                                comm);
+      std::vector<types::global_dof_index> columns;
+      for (int row = 0; row < epetra.NumMyRows(); ++row)
+        {
+          int     n_entries;
+          double *values;
+          int    *local_columns;
+          epetra.ExtractMyRowView(row, n_entries, values, local_columns);
+          columns.clear();
+          for (int k = 0; k < n_entries; ++k)
+            columns.push_back(TrilinosWrappers::global_index(epetra.ColMap(),
+                                                             local_columns[k]));
+          pattern.add_entries(TrilinosWrappers::global_index(epetra.RowMap(),
+                                                             row),
+                              columns.begin(),
+                              columns.end());
+        }
+      pattern.compress();
+      result.reinit(pattern);
+      for (int row = 0; row < epetra.NumMyRows(); ++row)
+        {
+          int     n_entries;
+          double *values;
+          int    *local_columns;
+          epetra.ExtractMyRowView(row, n_entries, values, local_columns);
+          columns.clear();
+          for (int k = 0; k < n_entries; ++k)
+            columns.push_back(TrilinosWrappers::global_index(epetra.ColMap(),
+                                                             local_columns[k]));
+          result.set(TrilinosWrappers::global_index(epetra.RowMap(), row),
+                     columns.size(),
+                     columns.data(),
+                     values);
+        }
+      result.compress(VectorOperation::insert);
+    }
+
+
+
+    void
+    StokesSolver::build_preconditioner()
+    {
+      for (const types::global_dof_index i : velocity_owned)
+        {
+          const double d = velocity_block.diag_element(i);
+          AssertThrow(d > 0,
+                      ExcMessage("The Stokes system's velocity block has a "
+                                 "diagonal entry that is not positive."));
+          inverse_velocity_diagonal(i) = 1. / d;
+        }
+      inverse_velocity_diagonal.compress(VectorOperation::insert);
+
+      {
+        Matrix product;
+        divergence_block.mmult(product,
+                               gradient_block,
+                               inverse_velocity_diagonal);
+        copy_with_standard_columns(product, pressure_laplacian);
+      }
+
+      // The diagonal scaling of the full system, from diag(A) and diag(L).
+      Vector velocity_scaling(velocity_owned, comm),
+        pressure_scaling(pressure_owned, comm);
+      for (const types::global_dof_index i : velocity_owned)
+        velocity_scaling(i) = std::sqrt(inverse_velocity_diagonal(i));
+      for (const types::global_dof_index i : pressure_owned)
+        {
+          const double d = pressure_laplacian.diag_element(i);
+          AssertThrow(d > 0,
+                      ExcMessage("A pressure unknown of the Stokes system "
+                                 "is coupled to no velocity."));
+          pressure_scaling(i) = 1. / std::sqrt(d);
+        }
+      velocity_scaling.compress(VectorOperation::insert);
+      pressure_scaling.compress(VectorOperation::insert);
+      scaling.reinit(system->locally_owned_range_indices(), comm);
+      join(velocity_scaling, pressure_scaling, scaling);
+
+      // The blocks of the scaled system: A and L get a unit diagonal, and
+      // the scaled BFBt needs no D^-1 (D = I).  The multigrid works on the
+      // scaled blocks too: L's entries are about 1e-14 in SI units, and ML
+      // on the unscaled L reduced the residual by 0.5 % a cycle (its
+      // thresholds are absolute).  Epetra scales in place; deal.II's
+      // wrapper hands out only a const reference to its matrix.
+      const auto scale_rows_and_columns =
+        [](const Matrix &matrix, const Vector &rows, const Vector &columns) {
+          Epetra_CrsMatrix &epetra =
+            const_cast<Epetra_CrsMatrix &>(matrix.trilinos_matrix());
+          epetra.LeftScale(*rows.trilinos_vector()(0));
+          epetra.RightScale(*columns.trilinos_vector()(0));
+        };
+      scale_rows_and_columns(velocity_block,
+                             velocity_scaling,
+                             velocity_scaling);
+      scale_rows_and_columns(gradient_block,
+                             velocity_scaling,
+                             pressure_scaling);
+      scale_rows_and_columns(divergence_block,
+                             pressure_scaling,
+                             velocity_scaling);
+      scale_rows_and_columns(pressure_laplacian,
+                             pressure_scaling,
+                             pressure_scaling);
+
+      TrilinosWrappers::PreconditionAMG::AdditionalData velocity_data =
+        multigrid_data(true);
+      velocity_data.constant_modes = constant_modes;
+      velocity_multigrid.initialize(velocity_block, velocity_data);
+      // The Laplacian's cycle with a Chebyshev smoother of degree 4: it
+      // cut the CG iterations per solve from 10 to 6 (3D octant, R/8).
+      TrilinosWrappers::PreconditionAMG::AdditionalData pressure_data =
+        multigrid_data(false);
+      pressure_data.smoother_sweeps = 4;
+      pressure_multigrid.initialize(pressure_laplacian, pressure_data);
+    }
+
+
+
+    StokesSolver::Report
+    StokesSolver::solve(const Matrix &matrix, Vector &x, const Vector &rhs)
+    {
+      if (!patterns_made || system != &matrix)
+        make_block_patterns(matrix);
+      system = &matrix;
+      copy_blocks(matrix);
+      build_preconditioner();
+      pressure_laplacian_iterations = 0;
+      full_tmp.reinit(x, true);
+
+      // Solve S K S y = S b for y = S^-1 x.
+      Vector scaled_rhs(rhs), y(x);
+      scale(scaled_rhs, rhs, scaling);
+      {
+        double       *yy = y.begin();
+        const double *xx = x.begin();
+        const double *s  = scaling.begin();
+        for (unsigned int i = 0; i < y.locally_owned_size(); ++i)
+          yy[i] = xx[i] / s[i];
+      }
+      const double  rhs_norm = scaled_rhs.l2_norm();
+      Report        report;
+      SolverControl control(max_iterations, tolerance * rhs_norm, false, false);
+      SolverFGMRES<Vector> fgmres(
+        control, SolverFGMRES<Vector>::AdditionalData(max_iterations));
+      try
+        {
+          fgmres.solve(ScaledSystem{*this},
+                       y,
+                       scaled_rhs,
+                       ScaledPreconditioner{*this});
+          report.converged = true;
+        }
+      catch (const SolverControl::NoConvergence &)
+        {
+          report.converged = false;
+        }
+      report.iterations                    = control.last_step();
+      report.pressure_laplacian_iterations = pressure_laplacian_iterations;
+      report.relative_residual =
+        rhs_norm > 0 ? control.last_value() / rhs_norm : 0.;
+      scale(x, y, scaling);
+      return report;
+    }
+
+
+
+    void
+    StokesSolver::vmult(Vector &dst, const Vector &src) const
+    {
+      scale(full_tmp, src, scaling);
+      system->vmult(dst, full_tmp);
+      scale(dst, dst, scaling);
+    }
+
+
+
+    void
+    StokesSolver::precondition(Vector &dst, const Vector &src) const
+    {
+      // On the scaled blocks (A, L with unit diagonals, D = I).
+      Vector &r_u = velocity_tmp, &r_p = pressure_tmp;
+      split(src, r_u, r_p);
+
+      // z_p = S^-1 r_p with S = -B A^-1 B^T.
+      Vector &z_p = pressure_tmp2;
+      apply_schur_inverse(z_p, r_p);
+      z_p *= -1.;
+      // z_u = A^-1 (r_u - B^T z_p).
+      gradient_block.vmult(velocity_tmp2, z_p);
+      r_u -= velocity_tmp2;
+      Vector z_u(velocity_tmp2);
+      velocity_multigrid.vmult(z_u, r_u);
+      join(z_u, z_p, dst);
+    }
+
+
+
+    void
+    StokesSolver::apply_schur_inverse(Vector &z, const Vector &r) const
+    {
+      // L^-1 (B A B^T) L^-1 r, the scaled BFBt with D = I.
+      Vector t(r), u1(velocity_tmp2), u2(velocity_tmp2);
+      solve_pressure_laplacian(t, r);
+      gradient_block.vmult(u1, t);
+      velocity_block.vmult(u2, u1);
+      divergence_block.vmult(t, u2);
+      solve_pressure_laplacian(z, t);
+    }
+
+
+
+    void
+    StokesSolver::solve_pressure_laplacian(Vector &z, const Vector &r) const
+    {
+      // One multigrid cycle is not enough for this Laplacian (D^-1 jumps by
+      // orders of magnitude at the sample's surface and the plates): with
+      // it FGMRES needed over 300 iterations on the axisymmetric R/16
+      // sphere, 64 with exact L solves.  CG to a reduction of 0.1 gets
+      // close (3D octant, R/8: 34 iterations against 31 at 0.01, in less
+      // time).
+      SolverControl    control(200, 0.1 * r.l2_norm(), false, false);
+      SolverCG<Vector> cg(control);
+      z = 0;
+      try
+        {
+          cg.solve(pressure_laplacian, z, r, pressure_multigrid);
+        }
+      catch (const SolverControl::NoConvergence &)
+        {
+          // An inexact L^-1 is still a preconditioner (FGMRES).
+        }
+      pressure_laplacian_iterations += control.last_step();
+    }
+
+
+
+    void
+    StokesSolver::split(const Vector &full,
+                        Vector       &velocity,
+                        Vector       &pressure) const
+    {
+      const double *f = full.begin();
+      double       *u = velocity.begin();
+      double       *p = pressure.begin();
+      for (unsigned int k = 0; k < velocity_in_full.size(); ++k)
+        u[k] = f[velocity_in_full[k]];
+      for (unsigned int k = 0; k < pressure_in_full.size(); ++k)
+        p[k] = f[pressure_in_full[k]];
+    }
+
+
+
+    void
+    StokesSolver::join(const Vector &velocity,
+                       const Vector &pressure,
+                       Vector       &full) const
+    {
+      double       *f = full.begin();
+      const double *u = velocity.begin();
+      const double *p = pressure.begin();
+      for (unsigned int k = 0; k < velocity_in_full.size(); ++k)
+        f[velocity_in_full[k]] = u[k];
+      for (unsigned int k = 0; k < pressure_in_full.size(); ++k)
+        f[pressure_in_full[k]] = p[k];
+    }
+  } // namespace Fluid
+} // namespace Spheroid

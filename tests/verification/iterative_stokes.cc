@@ -1,0 +1,150 @@
+// Checks the fluid's iterative Stokes solver (Fluid solver/Stokes solver =
+// iterative: FGMRES on the scaled system, multigrid on the velocity block,
+// scaled BFBt for the Schur complement) against the direct solver on the
+// same scenes: the answers agree, and the preconditioner keeps the
+// iterations per solve low.
+//
+// - The axisymmetric sphere with one level of refinement at its surface
+//   (hanging nodes, a mesh that follows the surface) through a short
+//   compression, hold and slow release (the plate lets go of the sample):
+//   the two solvers agree within 8.7e-6 of the peak force (bound 5e-5;
+//   1.2e-6 over the whole protocol to 102 s).
+// - A 3D octant of a cylinder on cells of R/4, the first 3 s of the
+//   compression, the scene the iterative solver is for.  Here the answers
+//   agree only to 0.3 % of the peak force and 4.4e-5 of the height (bounds
+//   1 % and 2e-4): on this coarse mesh a few surface points sit within
+//   rounding of a plate's face, and the solver's tolerance decides on
+//   which side they land (tightening it to 1e-10 and 1e-12 moved the
+//   force by as much, in both directions); so the number of Stokes solves
+//   may differ too.
+//
+// The iterations per Stokes solve are bounded at about 1.5 times the
+// measured mean (31 in 3D, 85 in the axisymmetric scene), a guard of the
+// preconditioner's quality.
+
+#include "verification_tools.h"
+
+#include <fstream>
+#include <numeric>
+
+using namespace dealii;
+
+namespace
+{
+  const std::string octant_cylinder = R"(
+      set Model = fluid
+      set Dimension = 3
+      subsection Geometry
+        set Shape = cylinder
+        set Radius = 100e-6
+        set Height = 200e-6
+        set Symmetry = octant
+        set Global refinement = 0
+        set Box width = 2
+      end
+      subsection Fluid solver
+        set Ambient viscosity = 1
+      end
+      subsection Loading
+        set End time = 3
+      end
+      subsection Output
+        set Write fields = false
+      end
+    )";
+
+  const std::string refined_sphere = R"(
+      set Model = fluid
+      set Dimension = 2
+      subsection Geometry
+        set Shape = sphere
+        set Radius = 110e-6
+        set Symmetry = axisymmetric
+        set Global refinement = 1
+        set Box width = 3
+      end
+      subsection Fluid solver
+        set Ambient viscosity = 1
+        set Interface refinement = 1
+      end
+      subsection Loading
+        set Compression time = 6
+        set Hold time = 3
+        set Release = slow
+        set End time = 15
+      end
+      subsection Time stepping
+        set Time step = 1
+      end
+      subsection Output
+        set Write fields = false
+      end
+    )";
+
+  double
+  column_sum(const Spheroid::IO::StatisticsData &statistics,
+             const std::string                  &name)
+  {
+    const std::vector<double> &values = statistics.column(name);
+    return std::accumulate(values.begin(), values.end(), 0.);
+  }
+
+  void
+  compare(const std::string &name,
+          const std::string &scene,
+          const double       agreement_bound,
+          const double       iteration_bound,
+          const double       solves_bound)
+  {
+    deallog << name << std::endl;
+    const Spheroid::IO::StatisticsData direct = Testing::run_scene(
+      scene + "set Output directory = " + name + "-direct\n");
+    const Spheroid::IO::StatisticsData iterative = Testing::run_scene(
+      scene + "set Output directory = " + name + "-iterative\n" +
+      "subsection Fluid solver\n set Stokes solver = iterative\nend\n");
+
+    const std::vector<double> &force = direct.column("force");
+    AssertThrow(iterative.column("time") == direct.column("time"),
+                ExcMessage("The two runs took different steps."));
+    const double peak = *std::max_element(force.begin(), force.end());
+    Testing::check_below("max |force difference| / peak force",
+                         Testing::max_difference(iterative.column("force"),
+                                                 force,
+                                                 peak),
+                         agreement_bound);
+    Testing::check_below("max |section force difference| / peak force",
+                         Testing::max_difference(iterative.column(
+                                                   "section_force"),
+                                                 direct.column("section_force"),
+                                                 peak),
+                         agreement_bound);
+    const double initial_height = direct.column("height").front();
+    Testing::check_below("max |height difference| / initial height",
+                         Testing::max_difference(iterative.column("height"),
+                                                 direct.column("height"),
+                                                 initial_height),
+                         agreement_bound / 50);
+    const double solves = column_sum(iterative, "linear_iterations");
+    Testing::check_below("FGMRES iterations per Stokes solve",
+                         column_sum(iterative, "krylov_iterations") / solves,
+                         iteration_bound);
+    // The contact iterations: the same where no surface point sits at a
+    // plate's face within the solver's tolerance.
+    Testing::check_below(
+      "|difference in Stokes solves| / Stokes solves",
+      std::abs(solves - column_sum(direct, "linear_iterations")) / solves,
+      solves_bound);
+  }
+} // namespace
+
+int
+main(int argc, char **argv)
+{
+  Utilities::MPI::MPI_InitFinalize mpi(argc, argv, 1);
+  std::ofstream                    logfile("output");
+  deallog.attach(logfile);
+  deallog.depth_console(0);
+
+  compare("refined-sphere", refined_sphere, 5e-5, 150, 2e-2);
+  compare("octant-cylinder", octant_cylinder, 1e-2, 60, 0.2);
+}
