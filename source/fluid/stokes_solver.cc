@@ -372,8 +372,9 @@ namespace Spheroid
         multigrid_data(true);
       velocity_data.constant_modes = constant_modes;
       velocity_multigrid.initialize(velocity_block, velocity_data);
-      // The Laplacian's cycle with a Chebyshev smoother of degree 4: it
-      // cut the CG iterations per solve from 10 to 6 (3D octant, R/8).
+      // The Laplacian's cycle with a Chebyshev smoother of degree 4 (it
+      // halved the CG iterations against degree 2 in the first trials,
+      // before the scaling).
       TrilinosWrappers::PreconditionAMG::AdditionalData pressure_data =
         multigrid_data(false);
       pressure_data.smoother_sweeps = 4;
@@ -478,12 +479,11 @@ namespace Spheroid
     void
     StokesSolver::solve_pressure_laplacian(Vector &z, const Vector &r) const
     {
-      // One multigrid cycle is not enough for this Laplacian (D^-1 jumps by
-      // orders of magnitude at the sample's surface and the plates): with
-      // it FGMRES needed over 300 iterations on the axisymmetric R/16
-      // sphere, 64 with exact L solves.  CG to a reduction of 0.1 gets
-      // close (3D octant, R/8: 34 iterations against 31 at 0.01, in less
-      // time).
+      // A few CG iterations, to a reduction of 0.1: L^-1 enters the Schur
+      // approximation twice, so a rough one costs outer iterations (exact
+      // L solves halved them on the axisymmetric R/16 sphere), a tight one
+      // time (3D octant, R/8, first step: 428 FGMRES iterations in 52 s at
+      // 0.1, 397 in 83 s at 1e-3).
       SolverControl    control(200, 0.1 * r.l2_norm(), false, false);
       SolverCG<Vector> cg(control);
       z = 0;

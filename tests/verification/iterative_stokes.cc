@@ -140,8 +140,11 @@ namespace
 int
 main(int argc, char **argv)
 {
+  // Also run on two ranks (iterative_stokes.mpirun=2.output): the blocks
+  // and the multigrid on distributed matrices.  Rank 0 writes the output.
   Utilities::MPI::MPI_InitFinalize mpi(argc, argv, 1);
-  std::ofstream                    logfile("output");
+  const bool writer = (Utilities::MPI::this_mpi_process(MPI_COMM_WORLD) == 0);
+  std::ofstream logfile(writer ? "output" : "output.other_rank");
   deallog.attach(logfile);
   deallog.depth_console(0);
 
