@@ -56,6 +56,49 @@ namespace Spheroid
           d[i] = x[i] * y[i];
       }
 
+      /// One locally owned row of a matrix, in global indices.
+      struct MatrixRow
+      {
+        types::global_dof_index              index = 0;
+        std::vector<types::global_dof_index> columns;
+        std::vector<double>                  values;
+      };
+
+      /// Reads the row of local index @p local_row of the full system
+      /// (numbered velocity first, @p n_u velocity DoFs) split into its
+      /// velocity and its pressure columns, in block numbering (pressure
+      /// index = full index - n_u); returns the row's full index.
+      types::global_dof_index
+      read_split_row(const Epetra_CrsMatrix       &matrix,
+                     const int                     local_row,
+                     const types::global_dof_index n_u,
+                     MatrixRow                    &velocity_part,
+                     MatrixRow                    &pressure_part)
+      {
+        int     n_entries;
+        double *values;
+        int    *local_columns;
+        matrix.ExtractMyRowView(local_row, n_entries, values, local_columns);
+        const types::global_dof_index row =
+          TrilinosWrappers::global_index(matrix.RowMap(), local_row);
+        velocity_part.index = pressure_part.index =
+          (row < n_u ? row : row - n_u);
+        for (MatrixRow *part : {&velocity_part, &pressure_part})
+          {
+            part->columns.clear();
+            part->values.clear();
+          }
+        for (int k = 0; k < n_entries; ++k)
+          {
+            const types::global_dof_index column =
+              TrilinosWrappers::global_index(matrix.ColMap(), local_columns[k]);
+            MatrixRow &part = (column < n_u ? velocity_part : pressure_part);
+            part.columns.push_back(column < n_u ? column : column - n_u);
+            part.values.push_back(values[k]);
+          }
+        return row;
+      }
+
       /// The multigrid settings of both blocks.
       TrilinosWrappers::PreconditionAMG::AdditionalData
       multigrid_data(const bool quadratic)
@@ -109,52 +152,33 @@ namespace Spheroid
     {
       // The full system is numbered velocity first: block index = full
       // index for the velocity, full index - n_u for the pressure.
-      const types::global_dof_index        n_u      = velocity_owned.size();
-      const Epetra_CrsMatrix              &epetra   = matrix.trilinos_matrix();
-      const Epetra_Map                    &full_map = epetra.RowMap();
-      TrilinosWrappers::SparsityPattern    velocity_pattern(velocity_owned,
+      const types::global_dof_index     n_u      = velocity_owned.size();
+      const Epetra_CrsMatrix           &epetra   = matrix.trilinos_matrix();
+      const Epetra_Map                 &full_map = epetra.RowMap();
+      TrilinosWrappers::SparsityPattern velocity_pattern(velocity_owned,
                                                          velocity_owned,
                                                          comm);
-      TrilinosWrappers::SparsityPattern    gradient_pattern(velocity_owned,
+      TrilinosWrappers::SparsityPattern gradient_pattern(velocity_owned,
                                                          pressure_owned,
                                                          comm);
-      TrilinosWrappers::SparsityPattern    divergence_pattern(pressure_owned,
+      TrilinosWrappers::SparsityPattern divergence_pattern(pressure_owned,
                                                            velocity_owned,
                                                            comm);
-      std::vector<types::global_dof_index> velocity_columns, pressure_columns;
-      for (int row = 0; row < epetra.NumMyRows(); ++row)
-        {
-          int     n_entries;
-          double *values;
-          int    *columns;
-          epetra.ExtractMyRowView(row, n_entries, values, columns);
-          const types::global_dof_index global_row =
-            TrilinosWrappers::global_index(full_map, row);
-          velocity_columns.clear();
-          pressure_columns.clear();
-          for (int k = 0; k < n_entries; ++k)
-            {
-              const types::global_dof_index column =
-                TrilinosWrappers::global_index(epetra.ColMap(), columns[k]);
-              if (column < n_u)
-                velocity_columns.push_back(column);
-              else
-                pressure_columns.push_back(column - n_u);
-            }
-          if (global_row < n_u)
-            {
-              velocity_pattern.add_entries(global_row,
-                                           velocity_columns.begin(),
-                                           velocity_columns.end());
-              gradient_pattern.add_entries(global_row,
-                                           pressure_columns.begin(),
-                                           pressure_columns.end());
-            }
-          else
-            divergence_pattern.add_entries(global_row - n_u,
-                                           velocity_columns.begin(),
-                                           velocity_columns.end());
-        }
+      const auto add = [](TrilinosWrappers::SparsityPattern &pattern,
+                          const MatrixRow                   &part) {
+        pattern.add_entries(part.index,
+                            part.columns.begin(),
+                            part.columns.end());
+      };
+      MatrixRow velocity_part, pressure_part;
+      for (int r = 0; r < epetra.NumMyRows(); ++r)
+        if (read_split_row(epetra, r, n_u, velocity_part, pressure_part) < n_u)
+          {
+            add(velocity_pattern, velocity_part);
+            add(gradient_pattern, pressure_part);
+          }
+        else
+          add(divergence_pattern, velocity_part);
       velocity_pattern.compress();
       gradient_pattern.compress();
       divergence_pattern.compress();
@@ -182,64 +206,32 @@ namespace Spheroid
     void
     StokesSolver::copy_blocks(const Matrix &matrix)
     {
-      const types::global_dof_index n_u      = velocity_owned.size();
-      const Epetra_CrsMatrix       &epetra   = matrix.trilinos_matrix();
-      const Epetra_Map             &full_map = epetra.RowMap();
-      velocity_block                         = 0;
-      gradient_block                         = 0;
-      divergence_block                       = 0;
-      std::vector<types::global_dof_index> velocity_columns, pressure_columns;
-      std::vector<double>                  velocity_values, pressure_values;
-      double                               largest_pressure_entry = 0;
-      for (int row = 0; row < epetra.NumMyRows(); ++row)
-        {
-          int     n_entries;
-          double *values;
-          int    *columns;
-          epetra.ExtractMyRowView(row, n_entries, values, columns);
-          const types::global_dof_index global_row =
-            TrilinosWrappers::global_index(full_map, row);
-          velocity_columns.clear();
-          pressure_columns.clear();
-          velocity_values.clear();
-          pressure_values.clear();
-          for (int k = 0; k < n_entries; ++k)
-            {
-              const types::global_dof_index column =
-                TrilinosWrappers::global_index(epetra.ColMap(), columns[k]);
-              if (column < n_u)
-                {
-                  velocity_columns.push_back(column);
-                  velocity_values.push_back(values[k]);
-                }
-              else
-                {
-                  pressure_columns.push_back(column - n_u);
-                  pressure_values.push_back(values[k]);
-                }
-            }
-          if (global_row < n_u)
-            {
-              velocity_block.set(global_row,
-                                 velocity_columns.size(),
-                                 velocity_columns.data(),
-                                 velocity_values.data());
-              gradient_block.set(global_row,
-                                 pressure_columns.size(),
-                                 pressure_columns.data(),
-                                 pressure_values.data());
-            }
-          else
-            {
-              divergence_block.set(global_row - n_u,
-                                   velocity_columns.size(),
-                                   velocity_columns.data(),
-                                   velocity_values.data());
-              for (const double value : pressure_values)
-                largest_pressure_entry =
-                  std::max(largest_pressure_entry, std::abs(value));
-            }
-        }
+      const types::global_dof_index n_u    = velocity_owned.size();
+      const Epetra_CrsMatrix       &epetra = matrix.trilinos_matrix();
+      velocity_block                       = 0;
+      gradient_block                       = 0;
+      divergence_block                     = 0;
+      const auto set = [](Matrix &block, const MatrixRow &part) {
+        block.set(part.index,
+                  part.columns.size(),
+                  part.columns.data(),
+                  part.values.data());
+      };
+      double    largest_pressure_entry = 0;
+      MatrixRow velocity_part, pressure_part;
+      for (int r = 0; r < epetra.NumMyRows(); ++r)
+        if (read_split_row(epetra, r, n_u, velocity_part, pressure_part) < n_u)
+          {
+            set(velocity_block, velocity_part);
+            set(gradient_block, pressure_part);
+          }
+        else
+          {
+            set(divergence_block, velocity_part);
+            for (const double value : pressure_part.values)
+              largest_pressure_entry =
+                std::max(largest_pressure_entry, std::abs(value));
+          }
       velocity_block.compress(VectorOperation::insert);
       gradient_block.compress(VectorOperation::insert);
       divergence_block.compress(VectorOperation::insert);
@@ -247,58 +239,6 @@ namespace Spheroid
                   ExcMessage("The iterative Stokes solver needs a zero "
                              "pressure block (Fluid solver/Pressure element "
                              "= discontinuous linear)."));
-    }
-
-
-
-    void
-    StokesSolver::copy_with_standard_columns(const Matrix &product,
-                                             Matrix       &result) const
-    {
-      // The product's column map is in the order the multiplication found
-      // the columns.  ML reads local column indices as if the first ones
-      // were the local rows, in order: on the product it built a multigrid
-      // of a permuted matrix, whose cycle reduced the residual by 0.5 %
-      // (and CG needed 90 iterations a solve).  A pattern made by deal.II
-      // has the usual column map.
-      const Epetra_CrsMatrix              &epetra = product.trilinos_matrix();
-      TrilinosWrappers::SparsityPattern    pattern(pressure_owned,
-                                                pressure_owned,
-                                                comm);
-      std::vector<types::global_dof_index> columns;
-      for (int row = 0; row < epetra.NumMyRows(); ++row)
-        {
-          int     n_entries;
-          double *values;
-          int    *local_columns;
-          epetra.ExtractMyRowView(row, n_entries, values, local_columns);
-          columns.clear();
-          for (int k = 0; k < n_entries; ++k)
-            columns.push_back(TrilinosWrappers::global_index(epetra.ColMap(),
-                                                             local_columns[k]));
-          pattern.add_entries(TrilinosWrappers::global_index(epetra.RowMap(),
-                                                             row),
-                              columns.begin(),
-                              columns.end());
-        }
-      pattern.compress();
-      result.reinit(pattern);
-      for (int row = 0; row < epetra.NumMyRows(); ++row)
-        {
-          int     n_entries;
-          double *values;
-          int    *local_columns;
-          epetra.ExtractMyRowView(row, n_entries, values, local_columns);
-          columns.clear();
-          for (int k = 0; k < n_entries; ++k)
-            columns.push_back(TrilinosWrappers::global_index(epetra.ColMap(),
-                                                             local_columns[k]));
-          result.set(TrilinosWrappers::global_index(epetra.RowMap(), row),
-                     columns.size(),
-                     columns.data(),
-                     values);
-        }
-      result.compress(VectorOperation::insert);
     }
 
 
@@ -316,13 +256,9 @@ namespace Spheroid
         }
       inverse_velocity_diagonal.compress(VectorOperation::insert);
 
-      {
-        Matrix product;
-        divergence_block.mmult(product,
-                               gradient_block,
-                               inverse_velocity_diagonal);
-        copy_with_standard_columns(product, pressure_laplacian);
-      }
+      divergence_block.mmult(pressure_laplacian,
+                             gradient_block,
+                             inverse_velocity_diagonal);
 
       // The diagonal scaling of the full system, from diag(A) and diag(L).
       Vector velocity_scaling(velocity_owned, comm),
@@ -345,8 +281,10 @@ namespace Spheroid
       // The blocks of the scaled system: A and L get a unit diagonal, and
       // the scaled BFBt needs no D^-1 (D = I).  The multigrid works on the
       // scaled blocks too: L's entries are about 1e-14 in SI units, and ML
-      // on the unscaled L reduced the residual by 0.5 % a cycle (its
-      // thresholds are absolute).  Epetra scales in place; deal.II's
+      // on the unscaled L reduced the residual by only 0.5 % a cycle (CG
+      // needed 90 iterations a solve; 1 to 3 on the scaled L; why ML
+      // failed on the unscaled one was not found).  Epetra scales in
+      // place; deal.II's
       // wrapper hands out only a const reference to its matrix.
       const auto scale_rows_and_columns =
         [](const Matrix &matrix, const Vector &rows, const Vector &columns) {

@@ -101,9 +101,6 @@ namespace Spheroid
       make_block_patterns(const Matrix &matrix);
       void
       build_preconditioner();
-      /// @p result = @p product, with the column map deal.II patterns have.
-      void
-      copy_with_standard_columns(const Matrix &product, Matrix &result) const;
       /// z = (B A^-1 B^T)^-1 r, approximately.
       void
       apply_schur_inverse(Vector &z, const Vector &r) const;
