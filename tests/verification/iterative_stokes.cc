@@ -7,8 +7,7 @@
 // - The axisymmetric sphere with one level of refinement at its surface
 //   (hanging nodes, a mesh that follows the surface) through a short
 //   compression, hold and slow release (the plate lets go of the sample):
-//   the two solvers agree within 8.7e-6 of the peak force (bound 5e-5;
-//   1.2e-6 over the whole protocol to 102 s).
+//   the two solvers agree within 8.7e-6 of the peak force (bound 5e-5).
 // - A 3D octant of a cylinder on cells of R/4, the first 3 s of the
 //   compression, the scene the iterative solver is for.  Here the answers
 //   agree only to 0.3 % of the peak force and 4.4e-5 of the height (bounds
