@@ -467,7 +467,6 @@ namespace Spheroid
                                               flow_owned_solution,
                                               flow_rhs);
                 krylov_iterations += report.iterations;
-
                 if (!report.converged)
                   {
                     std::ostringstream message;

@@ -329,7 +329,6 @@ namespace Spheroid
       system = &matrix;
       copy_blocks(matrix);
       build_preconditioner();
-      pressure_laplacian_iterations = 0;
       full_tmp.reinit(x, true);
 
       // Solve S K S y = S b for y = S^-1 x.
@@ -359,8 +358,7 @@ namespace Spheroid
         {
           report.converged = false;
         }
-      report.iterations                    = control.last_step();
-      report.pressure_laplacian_iterations = pressure_laplacian_iterations;
+      report.iterations = control.last_step();
       report.relative_residual =
         rhs_norm > 0 ? control.last_value() / rhs_norm : 0.;
       scale(x, y, scaling);
@@ -433,7 +431,6 @@ namespace Spheroid
         {
           // An inexact L^-1 is still a preconditioner (FGMRES).
         }
-      pressure_laplacian_iterations += control.last_step();
     }
 
 

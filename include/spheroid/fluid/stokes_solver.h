@@ -48,8 +48,6 @@ namespace Spheroid
       {
         bool         converged  = false;
         unsigned int iterations = 0;
-        /// CG iterations of the L^-1 solves inside the preconditioner.
-        unsigned int pressure_laplacian_iterations = 0;
         /// Scaled residual norm at the end, relative to the right-hand side.
         double relative_residual = 0;
       };
@@ -135,8 +133,6 @@ namespace Spheroid
 
       mutable Vector velocity_tmp, velocity_tmp2, pressure_tmp, pressure_tmp2;
       mutable Vector full_tmp;
-      /// CG iterations on L in the current solve.
-      mutable unsigned int pressure_laplacian_iterations = 0;
     };
   } // namespace Fluid
 } // namespace Spheroid
