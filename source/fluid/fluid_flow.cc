@@ -52,7 +52,7 @@ namespace Spheroid
 
     template <int dim>
     void
-    FluidModel<dim>::assemble_flow(const Vector &previous_iterate)
+    FluidModel<dim>::assemble_flow()
     {
       TimerOutput::Scope               scope(context.timer, "flow assembly");
       const FEValuesExtractors::Vector velocity(0);
@@ -75,7 +75,7 @@ namespace Spheroid
       const bool axisymmetric = context.geometry.is_axisymmetric();
       ScalarValuesAtPoints<dim>   scalars(n_q, axisymmetric);
       const std::vector<double>  &level_set = scalars.level_set;
-      std::vector<Tensor<1, dim>> v_now(n_q), v_before(n_q), v_old(n_q);
+      std::vector<Tensor<1, dim>> v_old(n_q);
       // The velocity shape functions of node I are N_I e_a, with local
       // indices node_dofs[I][a]: the kernel works on node pairs.
       const unsigned int n_nodes = flow_fe.base_element(0).n_dofs_per_cell();
@@ -100,14 +100,11 @@ namespace Spheroid
       const bool   inertia         = context.physics.inertia;
       const double rho_s           = context.physics.sample_density;
       const double rho_a           = context.physics.ambient_density;
-      const bool   sticking =
-        (context.contact.friction == Contact::Friction::sticking);
 
-      flow_matrix = 0;
-      flow_rhs    = 0;
-      measures    = FlowMeasures();
+      flow_bulk_matrix = 0;
+      flow_bulk_rhs    = 0;
       // Quadrature on the zero level set of the transported phi in the
-      // cells it cuts.
+      // cells it cuts (for the surface tension).
       // (The generator keeps references: the collection must outlive it.)
       const hp::QCollection<1>                      surface_rule(QGauss<1>(3));
       NonMatching::DiscreteQuadratureGenerator<dim> surface_generator(
@@ -120,9 +117,6 @@ namespace Spheroid
             const auto scalar_cell = same_cell<dim>(cell, scalar_dof_handler);
             scalar_values.reinit(scalar_cell);
             scalars.evaluate(scalar_values, transported);
-            flow_values[velocity].get_function_values(flow_solution, v_now);
-            flow_values[velocity].get_function_values(previous_iterate,
-                                                      v_before);
             if (inertia)
               flow_values[velocity].get_function_values(old_flow_solution,
                                                         v_old);
@@ -134,9 +128,7 @@ namespace Spheroid
                 const Point<dim> &x = flow_values.quadrature_point(q);
                 const double      JxW =
                   flow_values.JxW(q) * context.geometry.measure_weight(x);
-                const double H = smoothed_heaviside(-level_set[q], eps);
-                const double ambient =
-                  1 - smoothed_heaviside(2 * eps - level_set[q], eps);
+                const double H   = smoothed_heaviside(-level_set[q], eps);
                 const double eta = H * moduli.solvent_viscosity +
                                    (1 - H) * parameters.ambient_viscosity;
                 const StressPredictor<3> predictor =
@@ -160,34 +152,18 @@ namespace Spheroid
                 for (unsigned int P_ = 0; P_ < pressure_dofs.size(); ++P_)
                   psi[P_] = flow_values.shape_value(pressure_dofs[P_], q);
 
-                // The ambient medium cannot flow through a plate (with
-                // sticking it also moves with it tangentially): a penalty
-                // forcing in the plate region, a matrix P and the velocity
-                // it pulls towards, acting only clear of the sample's
-                // smoothed surface so that it neither holds the sample back
-                // tangentially nor pulls it when the plate retracts.  The
-                // sample itself meets the plates on its surface (below).
-                Tensor<2, dim> P;
-                Tensor<1, dim> P_vp;
-                for (const Contact::RigidPlate &plate : plates.plates)
+                // The plates' forcing of the ambient medium, P (v - v_p):
+                // the matrix P and the velocity it pulls towards.
+                Tensor<2, dim>                    P;
+                Tensor<1, dim>                    P_vp;
+                const std::vector<Tensor<2, dim>> forcing =
+                  ambient_plate_forcing(x, level_set[q], eps);
+                for (unsigned int k = 0; k < forcing.size(); ++k)
                   {
-                    const double chi = smoothed_heaviside(
-                      plate.side * (x[dim - 1] - plate.position), eps);
-                    if (chi * ambient == 0)
-                      continue;
-                    Tensor<1, dim> n, v_plate;
-                    n[dim - 1]       = plate.side;
-                    v_plate[dim - 1] = plate.side * plate_velocity;
-                    const Tensor<2, dim> P_plate =
-                      penalty * chi * ambient *
-                      (sticking ? Tensor<2, dim>(unit_symmetric_tensor<dim>()) :
-                                  outer_product(n, n));
-                    P += P_plate;
-                    P_vp += P_plate * v_plate;
-                    (plate.side == plates.upper.side ?
-                       measures.ambient_force :
-                       measures.lower_ambient_force) +=
-                      (P_plate * (v_now[q] - v_plate)) * n * JxW;
+                    Tensor<1, dim> v_plate;
+                    v_plate[dim - 1] = plates.plates[k].side * plate_velocity;
+                    P += forcing[k];
+                    P_vp += forcing[k] * v_plate;
                   }
 
                 // Node pair (I, J), components (a, b), with g = grad N:
@@ -264,18 +240,101 @@ namespace Spheroid
                         }
                   }
               }
-            if ((!plates.plates.empty() || surface_tension != 0) &&
-                is_cut(scalar_cell))
+            if (surface_tension != 0 && is_cut(scalar_cell))
               {
                 surface_generator.generate(cell);
                 const NonMatching::ImmersedSurfaceQuadrature<dim> &surface =
                   surface_generator.get_surface_quadrature();
-                if (surface.size() > 0 && !plates.plates.empty())
-                  add_surface_contact(
-                    cell, surface, cell_matrix, cell_rhs, previous_iterate);
-                if (surface.size() > 0 && surface_tension != 0)
+                if (surface.size() > 0)
                   add_surface_tension(cell, surface, cell_matrix, cell_rhs);
               }
+            cell->get_dof_indices(dof_indices);
+            flow_constraints.distribute_local_to_global(cell_matrix,
+                                                        cell_rhs,
+                                                        dof_indices,
+                                                        flow_bulk_matrix,
+                                                        flow_bulk_rhs);
+          }
+      flow_bulk_matrix.compress(VectorOperation::add);
+      flow_bulk_rhs.compress(VectorOperation::add);
+    }
+
+
+
+    template <int dim>
+    std::vector<Tensor<2, dim>>
+    FluidModel<dim>::ambient_plate_forcing(const Point<dim> &x,
+                                           const double      level_set,
+                                           const double      eps) const
+    {
+      // The ambient medium cannot flow through a plate (with sticking it
+      // also moves with it tangentially): a penalty forcing
+      // P (v - v_p) in the plate region, acting only clear of the
+      // sample's smoothed surface so that it neither holds the sample back
+      // tangentially nor pulls it when the plate retracts.  The sample
+      // itself meets the plates on its surface (add_surface_contact).
+      const bool sticking =
+        (context.contact.friction == Contact::Friction::sticking);
+      const double ambient = 1 - smoothed_heaviside(2 * eps - level_set, eps);
+      std::vector<Tensor<2, dim>> forcing(plates.plates.size());
+      for (unsigned int k = 0; k < plates.plates.size(); ++k)
+        {
+          const Contact::RigidPlate &plate = plates.plates[k];
+          const double               chi =
+            smoothed_heaviside(plate.side * (x[dim - 1] - plate.position), eps);
+          if (chi * ambient == 0)
+            continue;
+          Tensor<1, dim> n;
+          n[dim - 1] = plate.side;
+          forcing[k] =
+            penalty * chi * ambient *
+            (sticking ? Tensor<2, dim>(unit_symmetric_tensor<dim>()) :
+                        outer_product(n, n));
+        }
+      return forcing;
+    }
+
+
+
+    template <int dim>
+    void
+    FluidModel<dim>::assemble_contact(const Vector &previous_iterate)
+    {
+      TimerOutput::Scope scope(context.timer, "flow contact assembly");
+      flow_matrix.copy_from(flow_bulk_matrix);
+      flow_rhs = flow_bulk_rhs;
+      // The copy leaves the vector in insert mode, and the first addition
+      // would then finish the insertion, a collective step, on the ranks
+      // with cut cells alone: finish it here on all.
+      flow_rhs.compress(VectorOperation::insert);
+      // (The ambient parts follow from the final iterate.)
+      measures = FlowMeasures();
+      if (plates.plates.empty())
+        return;
+
+      const unsigned int                   n_dofs = flow_fe.n_dofs_per_cell();
+      FullMatrix<double>                   cell_matrix(n_dofs, n_dofs);
+      dealii::Vector<double>               cell_rhs(n_dofs);
+      std::vector<types::global_dof_index> dof_indices(n_dofs);
+      // Quadrature on the zero level set of the transported phi in the
+      // cells it cuts.
+      // (The generator keeps references: the collection must outlive it.)
+      const hp::QCollection<1>                      surface_rule(QGauss<1>(3));
+      NonMatching::DiscreteQuadratureGenerator<dim> surface_generator(
+        surface_rule, scalar_dof_handler, transported.level_set);
+      for (const auto &cell : flow_dof_handler.active_cell_iterators())
+        if (cell->is_locally_owned() &&
+            is_cut(same_cell<dim>(cell, scalar_dof_handler)))
+          {
+            surface_generator.generate(cell);
+            const NonMatching::ImmersedSurfaceQuadrature<dim> &surface =
+              surface_generator.get_surface_quadrature();
+            if (surface.size() == 0)
+              continue;
+            cell_matrix = 0;
+            cell_rhs    = 0;
+            add_surface_contact(
+              cell, surface, cell_matrix, cell_rhs, previous_iterate);
             cell->get_dof_indices(dof_indices);
             flow_constraints.distribute_local_to_global(
               cell_matrix, cell_rhs, dof_indices, flow_matrix, flow_rhs);
@@ -283,17 +342,71 @@ namespace Spheroid
       flow_matrix.compress(VectorOperation::add);
       flow_rhs.compress(VectorOperation::add);
 
-      const MPI_Comm comm = context.mpi_communicator;
-      measures.force      = Utilities::MPI::sum(measures.force, comm);
-      measures.ambient_force =
-        Utilities::MPI::sum(measures.ambient_force, comm);
+      const MPI_Comm comm  = context.mpi_communicator;
+      measures.force       = Utilities::MPI::sum(measures.force, comm);
       measures.lower_force = Utilities::MPI::sum(measures.lower_force, comm);
-      measures.lower_ambient_force =
-        Utilities::MPI::sum(measures.lower_ambient_force, comm);
       measures.active_points =
         Utilities::MPI::sum(measures.active_points, comm);
       measures.switched_points =
         Utilities::MPI::sum(measures.switched_points, comm);
+    }
+
+
+
+    template <int dim>
+    void
+    FluidModel<dim>::measure_ambient_forces(const Vector &flow)
+    {
+      measures.ambient_force       = 0;
+      measures.lower_ambient_force = 0;
+      if (plates.plates.empty())
+        return;
+      const FEValuesExtractors::Vector velocity(0);
+      FEValues<dim>                    flow_values(mapping,
+                                flow_fe,
+                                quadrature,
+                                update_values | update_quadrature_points |
+                                  update_JxW_values);
+      FEValues<dim>                    scalar_values(mapping,
+                                  scalar_fe,
+                                  quadrature,
+                                  update_values);
+      const unsigned int               n_q = quadrature.size();
+      std::vector<double>              level_set(n_q);
+      std::vector<Tensor<1, dim>>      v(n_q);
+      const double                     eps = smoothing_width();
+      for (const auto &cell : flow_dof_handler.active_cell_iterators())
+        if (cell->is_locally_owned())
+          {
+            flow_values.reinit(cell);
+            scalar_values.reinit(same_cell<dim>(cell, scalar_dof_handler));
+            scalar_values.get_function_values(transported.level_set, level_set);
+            flow_values[velocity].get_function_values(flow, v);
+            for (unsigned int q = 0; q < n_q; ++q)
+              {
+                const Point<dim> &x = flow_values.quadrature_point(q);
+                const std::vector<Tensor<2, dim>> forcing =
+                  ambient_plate_forcing(x, level_set[q], eps);
+                const double JxW =
+                  flow_values.JxW(q) * context.geometry.measure_weight(x);
+                for (unsigned int k = 0; k < forcing.size(); ++k)
+                  {
+                    const Contact::RigidPlate &plate = plates.plates[k];
+                    Tensor<1, dim>             n, v_plate;
+                    n[dim - 1]       = plate.side;
+                    v_plate[dim - 1] = plate.side * plate_velocity;
+                    (plate.side == plates.upper.side ?
+                       measures.ambient_force :
+                       measures.lower_ambient_force) +=
+                      (forcing[k] * (v[q] - v_plate)) * n * JxW;
+                  }
+              }
+          }
+      const MPI_Comm comm = context.mpi_communicator;
+      measures.ambient_force =
+        Utilities::MPI::sum(measures.ambient_force, comm);
+      measures.lower_ambient_force =
+        Utilities::MPI::sum(measures.lower_ambient_force, comm);
     }
 
 

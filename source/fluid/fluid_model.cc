@@ -333,7 +333,9 @@ namespace Spheroid
                                       Utilities::MPI::this_mpi_process(comm));
       sparsity.compress();
       flow_matrix.reinit(sparsity);
+      flow_bulk_matrix.reinit(sparsity);
       flow_rhs.reinit(flow_owned, comm);
+      flow_bulk_rhs.reinit(flow_owned, comm);
       flow_owned_solution.reinit(flow_owned, comm);
       flow_solution.reinit(flow_owned, flow_relevant, comm);
       old_flow_solution.reinit(flow_owned, flow_relevant, comm);
@@ -449,11 +451,13 @@ namespace Spheroid
       transported = fields;
 
       //    Iterated until the set of pushed sample points is fixed.
+      //    Only the contact on the surface changes between the iterates.
+      assemble_flow();
       Vector previous(flow_solution);
       krylov_iterations = 0;
       for (contact_iterations = 1;; ++contact_iterations)
         {
-          assemble_flow(previous);
+          assemble_contact(previous);
           if (contact_iterations > 1 && measures.switched_points == 0)
             break;
           {
@@ -500,6 +504,7 @@ namespace Spheroid
             }
         }
       status.n_nonlinear_iterations = contact_iterations;
+      measure_ambient_forces(flow_solution);
 
       // A surface that moves more than a cell or so in the step lands
       // beyond the plates (the contact pushes the surface where it was at

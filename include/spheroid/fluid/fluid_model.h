@@ -186,8 +186,27 @@ namespace Spheroid
       void
       adapt_mesh();
       // Stokes (fluid_flow.cc)
+      /// The step's Stokes system without the plates' contact with the
+      /// sample's surface, into flow_bulk_matrix and flow_bulk_rhs: the
+      /// part that no contact iterate changes.
       void
-      assemble_flow(const Vector &previous_iterate);
+      assemble_flow();
+      /// The system of one contact iterate: the bulk plus the plates on the
+      /// sample's surface, with the active set of the last iterate; sets
+      /// the contact's measures.
+      void
+      assemble_contact(const Vector &previous_iterate);
+      /// The plates' pull on the ambient medium in their regions, with the
+      /// velocity of @p flow (the ambient parts of the measures).
+      void
+      measure_ambient_forces(const Vector &flow);
+      /// The ambient medium's plate forcing P_k at @p x for each plate k
+      /// (zero outside its region and near the sample; @p level_set is phi
+      /// at x, @p eps the smoothing width).
+      std::vector<dealii::Tensor<2, dim>>
+      ambient_plate_forcing(const dealii::Point<dim> &x,
+                            const double              level_set,
+                            const double              eps) const;
       double
       smoothing_width() const;
       /// Whether the zero level set of the transported phi cuts the cell.
@@ -287,6 +306,9 @@ namespace Spheroid
 
       dealii::TrilinosWrappers::SparseMatrix flow_matrix;
       Vector                                 flow_rhs;
+      /// The step's system without the surface contact (assemble_flow).
+      dealii::TrilinosWrappers::SparseMatrix flow_bulk_matrix;
+      Vector                                 flow_bulk_rhs;
       Vector                                 flow_owned_solution;
       Vector       flow_solution; ///< velocity and pressure at t_n+1, ghosted
       Vector       old_flow_solution; ///< at t_n, ghosted
