@@ -693,8 +693,13 @@ namespace Spheroid
             if (on_surface != nullptr)
               {
                 cell->get_dof_indices(dof_indices);
+                // Added, not set: every rank then compresses in the same
+                // mode, also one that owns no cut cell (with a set, the
+                // ranks with cut cells and those without took different
+                // collective paths in compress and waited for each other
+                // forever; seen on the 3D octant on 2 ranks).
                 for (const types::global_dof_index i : dof_indices)
-                  (*on_surface)(i) = 1;
+                  (*on_surface)(i) += 1;
               }
           }
       return points;
