@@ -226,8 +226,14 @@ namespace Spheroid
       law.set_time_step(context.run.time_step);
       initialise_fields();
       refine_initial_mesh();
-      initial_volume = sample_volume_and_area(fields.level_set).first;
-      plates         = context.geometry.plates(0, true);
+      // The zero level set of the interpolated signed distance lies inside
+      // a convex sample's surface (on cells of R/4 the 3D octant's sphere
+      // lost 3.2 % of its volume, the axisymmetric one 1.6 %, and the force
+      // a multiple of that); a constant shift gives the sample its volume.
+      plates = context.geometry.plates(0, true);
+      initial_volume =
+        context.geometry.sample_volume() / context.geometry.volume_factor();
+      restore_volume(fields.level_set);
 
       const types::global_dof_index n_flow   = flow_dof_handler.n_dofs();
       const types::global_dof_index n_scalar = scalar_dof_handler.n_dofs();

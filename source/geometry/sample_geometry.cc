@@ -134,6 +134,34 @@ namespace Spheroid
 
     template <int dim>
     double
+    SampleGeometry<dim>::sample_volume() const
+    {
+      const double height_at_rest = initial_height();
+      // A 3D sample or, axisymmetric, the body of revolution of the r-z
+      // section (an axisymmetric cube is the cylinder of its section).
+      const bool solid = dim == 3 || is_axisymmetric();
+      switch (shape)
+        {
+          case Shape::sphere:
+          case Shape::ellipsoid:
+            return solid ?
+                     4. / 3 * M_PI * radius * radius * 0.5 * height_at_rest :
+                     M_PI * radius * 0.5 * height_at_rest;
+          case Shape::cylinder:
+            return solid ? M_PI * radius * radius * height_at_rest :
+                           2 * radius * height_at_rest;
+          case Shape::cube:
+            return dim == 3 ? 4 * radius * radius * height_at_rest :
+                   solid    ? M_PI * radius * radius * height_at_rest :
+                              2 * radius * height_at_rest;
+        }
+      return 0;
+    }
+
+
+
+    template <int dim>
+    double
     SampleGeometry<dim>::volume_factor() const
     {
       return is_reduced() ? std::pow(2., dim) : 1.;

@@ -89,6 +89,11 @@ namespace Spheroid
       double
       initial_height() const;
 
+      /// Volume of the whole sample at rest (in planar 2D its area, per unit
+      /// depth).
+      double
+      sample_volume() const;
+
       /// Factor from the computed part of the sample to the whole sample for
       /// volumes (8 for an octant in 3D, 4 for a quadrant in 2D).
       double
