@@ -2,18 +2,22 @@
 // correction, reinitialisation), driven by a prescribed velocity instead of
 // the flow: a disk translated by 8 cells and an ellipse turned by 90
 // degrees in a rigid rotation keep their volume and their shape.  Reported
-// on the screen and bounded here: the volume change, the largest distance of
+// on the screen and bounded here: the initial area against the exact one,
+// the volume change, the largest distance of
 // the computed surface from the exact one (in cells), and the largest error
 // of phi as a signed distance within three cells of the surface.
 //
-// Measured (cells of R/16, Crank-Nicolson): the disk 0.018 cells off its
-// exact surface, phi within 0.024 cells of the distance; the ellipse 0.16
-// and 0.18 cells.  With implicit Euler the ellipse ends 0.67 cells off,
-// nearly all of it the scheme's damping of a shape that turns (0.43 with
-// half the step, 0.30 with a quarter); that case is kept as a reference.
-// With one level of refinement along the surface (Interface refinement =
-// 1, adapted after every step) the translated disk is 0.013 of the finer
-// cells off, phi 0.026.
+// Measured (cells of R/16, Crank-Nicolson): the initial area within 7e-12
+// (the disk) and 1.1e-8 (the ellipse, whose phi is not a distance: the
+// volume correction's Newton converges linearly there) of the exact one;
+// the disk ends 0.011 cells off its exact surface, phi within 0.018 cells
+// of the distance; the ellipse 0.15 and 0.17 cells.  With implicit Euler
+// the ellipse ends 0.66 cells off, nearly all of it the scheme's damping of
+// a shape that turns (0.43 with half the step, 0.30 with a quarter,
+// measured before the exact initial area); that case is kept as a
+// reference.  With one level of refinement along the surface (Interface
+// refinement = 1, adapted after every step) the translated disk is 0.010
+// of the finer cells off, phi 0.023.
 
 #include <spheroid/fluid/fluid_model.h>
 
@@ -140,12 +144,13 @@ namespace
            name + "\n";
   }
 
-  /// Moves the sample of @p prm_text with @p velocity for @p n_steps steps of
-  /// @p dt and checks it against @p exact at the end (errors in cells of
-  /// size @p h).
+  /// Checks that the sample of @p prm_text starts with the area @p area,
+  /// moves it with @p velocity for @p n_steps steps of @p dt and checks it
+  /// against @p exact at the end (errors in cells of size @p h).
   void
   check_motion(const std::string &what,
                const std::string &prm_text,
+               const double       area,
                const Function<2> &velocity,
                const unsigned int n_steps,
                const double       dt,
@@ -162,6 +167,11 @@ namespace
     auto &fluid =
       dynamic_cast<Spheroid::Fluid::FluidModel<2> &>(simulator.physics_model());
     const double initial_volume = fluid.sample_volume();
+    // The interpolated signed distance alone starts a convex shape a little
+    // small; the initial volume correction gives it its area.
+    Testing::check_below("|initial area / exact area - 1|",
+                         std::abs(initial_volume / area - 1),
+                         1e-6);
     for (unsigned int step = 0; step < n_steps; ++step)
       fluid.move_sample(velocity, dt);
     Testing::check_below("|volume change|",
@@ -188,6 +198,7 @@ main(int argc, char **argv)
   const double dt = 0.5;
   check_motion("disk translated by 8 cells",
                scene("ellipse", 2 * R, "translation"),
+               numbers::PI * R * R,
                Translation(),
                20,
                dt,
@@ -202,6 +213,7 @@ main(int argc, char **argv)
   check_motion(
     "disk translated by 8 cells, refined along its surface",
     scene("ellipse", 2 * R, "translation-refined", "Crank-Nicolson", 1),
+    numbers::PI * R * R,
     Translation(),
     20,
     dt,
@@ -215,6 +227,7 @@ main(int argc, char **argv)
   const double omega = numbers::PI / 2 / (40 * dt);
   check_motion("ellipse turned by 90 degrees",
                scene("ellipse", 120e-6, "rotation"),
+               numbers::PI * R * 60e-6,
                Rotation(omega),
                40,
                dt,
@@ -223,6 +236,7 @@ main(int argc, char **argv)
                0.25);
   check_motion("ellipse turned by 90 degrees, implicit Euler",
                scene("ellipse", 120e-6, "rotation-euler", "implicit Euler"),
+               numbers::PI * R * 60e-6,
                Rotation(omega),
                40,
                dt,
