@@ -81,10 +81,20 @@ namespace Spheroid
                         "0",
                         Patterns::Integer(0, 6),
                         "Extra levels of refinement of the cells near the "
-                        "sample's surface (within three of their own sizes), "
+                        "sample's surface (see Interface refinement width), "
                         "coarsened again once the surface has left them; 0 "
                         "keeps the uniform mesh of Geometry/Global "
                         "refinement.");
+      prm.declare_entry("Interface refinement width",
+                        "3",
+                        Patterns::Double(0.5, 20),
+                        "With Interface refinement: a cell is refined while "
+                        "the sample's surface is within this many of the "
+                        "cell's own sizes of it, and coarsened once the "
+                        "surface is further than 2 width + 2 of them away "
+                        "(the gap keeps a cell from flipping step by step). "
+                        "The surface moves less than a cell a step, so 1 "
+                        "keeps it inside the finest cells.");
       prm.declare_entry("Pressure element",
                         "discontinuous linear",
                         Patterns::Selection(
@@ -140,9 +150,10 @@ namespace Spheroid
       stokes_tolerance = prm.get_double("Stokes solver tolerance");
       max_stokes_iterations =
         prm.get_integer("Maximum Stokes solver iterations");
-      reinitialise_level_set = prm.get_bool("Reinitialise level set");
-      interface_refinement   = prm.get_integer("Interface refinement");
-      extend_tensors         = prm.get_bool("Extend tensors");
+      reinitialise_level_set     = prm.get_bool("Reinitialise level set");
+      interface_refinement       = prm.get_integer("Interface refinement");
+      interface_refinement_width = prm.get_double("Interface refinement width");
+      extend_tensors             = prm.get_bool("Extend tensors");
       discontinuous_pressure =
         (prm.get("Pressure element") == "discontinuous linear");
       transport_theta =

@@ -4,14 +4,16 @@
 // the size of the cells there (doc/fluid-model.md), so the cells near the
 // zero level set are refined Fluid solver/Interface refinement times below
 // the uniform mesh and coarsened again once the surface has moved on.  A
-// cell of k extra levels and size h_k is refined if the surface comes
-// within 3 h_k of it and coarsened if it is further than 8 h_k away (its
-// parent would be refined below 6 h_k: the gap keeps a cell from flipping
-// between the two from step to step); p4est keeps neighbours within one
-// level.  The surface moves less than a cell a step (the interface Courant
-// limit), so adapting after every accepted step keeps it inside the finest
-// band.  phi is a signed distance (reinitialisation), so |phi| is the
-// distance.
+// cell of size h is refined if the surface comes within w h of it (w =
+// Fluid solver/Interface refinement width, 3 by default) and coarsened if
+// it is further than (2 w + 2) h away (its parent would be refined below
+// 2 w h: the gap keeps a cell from flipping between the two from step to
+// step); p4est keeps neighbours within one level.  The surface moves less
+// than a cell a step (the interface Courant limit), so adapting after
+// every accepted step keeps it inside the finest band even for w = 1; the
+// wider default also refines the sample's inside, which on a coarse global
+// mesh is worth about 0.5 % of the paper scene's peak force.  phi is a signed
+// distance (reinitialisation), so |phi| is the distance.
 
 #include <deal.II/distributed/solution_transfer.h>
 
@@ -33,6 +35,8 @@ namespace Spheroid
     FluidModel<dim>::flag_cells_near_surface(const Vector &level_set)
     {
       const unsigned int finest = base_level + parameters.interface_refinement;
+      const double       refine_within  = parameters.interface_refinement_width;
+      const double       coarsen_beyond = 2 * refine_within + 2;
       for (const auto &cell : scalar_dof_handler.active_cell_iterators())
         if (cell->is_locally_owned())
           {
@@ -45,9 +49,9 @@ namespace Spheroid
                 std::min(std::abs(lowest), std::abs(highest));
             const unsigned int level = cell->level();
             const double       h     = cell->diameter() / std::sqrt(1. * dim);
-            if (level < finest && nearest < 3 * h)
+            if (level < finest && nearest < refine_within * h)
               cell->set_refine_flag();
-            else if (level > base_level && nearest > 8 * h)
+            else if (level > base_level && nearest > coarsen_beyond * h)
               cell->set_coarsen_flag();
           }
       context.triangulation.prepare_coarsening_and_refinement();
@@ -58,6 +62,27 @@ namespace Spheroid
             (cell->refine_flag_set() || cell->coarsen_flag_set()))
           flagged = true;
       return Utilities::MPI::logical_or(flagged, context.mpi_communicator);
+    }
+
+
+
+    template <int dim>
+    typename FluidModel<dim>::SurfaceBand
+    FluidModel<dim>::surface_band() const
+    {
+      const unsigned int finest = base_level + parameters.interface_refinement;
+      unsigned int       coarse_cut = 0;
+      for (const auto &cell : scalar_dof_handler.active_cell_iterators())
+        if (cell->is_locally_owned() &&
+            static_cast<unsigned int>(cell->level()) < finest)
+          {
+            const auto [lowest, highest] =
+              vertex_range<dim>(cell, fields.level_set);
+            if (lowest < 0 && highest > 0)
+              ++coarse_cut;
+          }
+      return {context.triangulation.n_global_active_cells(),
+              Utilities::MPI::sum(coarse_cut, context.mpi_communicator)};
     }
 
 

@@ -115,7 +115,8 @@ namespace
         const double       height,
         const std::string &name,
         const std::string &transport  = "Crank-Nicolson",
-        const unsigned int refinement = 0)
+        const unsigned int refinement = 0,
+        const double       band_width = 3)
   {
     return R"(
       set Model = fluid
@@ -136,6 +137,8 @@ namespace
            transport + R"(
         set Interface refinement = )" +
            std::to_string(refinement) + R"(
+        set Interface refinement width = )" +
+           std::to_string(band_width) + R"(
       end
       subsection Output
         set Write fields = false
@@ -146,8 +149,9 @@ namespace
 
   /// Checks that the sample of @p prm_text starts with the area @p area,
   /// moves it with @p velocity for @p n_steps steps of @p dt and checks it
-  /// against @p exact at the end (errors in cells of size @p h).
-  void
+  /// against @p exact at the end (errors in cells of size @p h); returns
+  /// the mesh's cell count at the end.
+  unsigned int
   check_motion(const std::string &what,
                const std::string &prm_text,
                const double       area,
@@ -183,6 +187,13 @@ namespace
     Testing::check_below("signed-distance error within 3 cells / cell",
                          fluid.level_set_error(exact, 3 * h) / h,
                          level_set_bound);
+    // With Interface refinement the surface must stay inside the finest
+    // cells however narrow their band.
+    const auto band = fluid.surface_band();
+    Testing::check_below("cut cells coarser than the finest",
+                         band.n_coarse_cut,
+                         0.5);
+    return band.n_cells;
   }
 } // namespace
 
@@ -210,7 +221,7 @@ main(int argc, char **argv)
   // every step: the band follows the disk, refining ahead and coarsening
   // behind it, and the fields go over to each new mesh (errors in the
   // finer cells, R/32; the step is the same, 0.8 of them).
-  check_motion(
+  const unsigned int wide_band_cells = check_motion(
     "disk translated by 8 cells, refined along its surface",
     scene("ellipse", 2 * R, "translation-refined", "Crank-Nicolson", 1),
     numbers::PI * R * R,
@@ -221,6 +232,24 @@ main(int argc, char **argv)
     0.05,
     0.05,
     cell / 2);
+
+  // The same on the narrowest band the entry allows (refined within half
+  // a cell of the surface, coarsened beyond three): the surface moves 0.8
+  // of the finest cells a step and must still find them refined ahead.
+  const unsigned int narrow_band_cells = check_motion(
+    "disk translated by 8 cells, refined along a narrow band",
+    scene("ellipse", 2 * R, "translation-narrow", "Crank-Nicolson", 1, 0.5),
+    numbers::PI * R * R,
+    Translation(),
+    20,
+    dt,
+    TranslatedDisk(20 * dt),
+    0.05,
+    0.05,
+    cell / 2);
+  Testing::check_below("narrow band's cells / wide band's cells",
+                       1. * narrow_band_cells / wide_band_cells,
+                       0.9);
 
   // A quarter turn of the ellipse 100 um x 60 um in 40 steps (its tip
   // moves 0.6 cells a step).

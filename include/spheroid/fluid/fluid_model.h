@@ -46,7 +46,9 @@ namespace Spheroid
       bool         discontinuous_pressure = true; ///< Q2-P1disc, else Q2-Q1
       double       transport_theta        = 0.5;  ///< 1/2 CN, 1 implicit Euler
       unsigned int interface_refinement   = 0; ///< extra levels at the surface
-      std::string  direct_solver          = "Amesos_Mumps";
+      /// refine within this many cell sizes of the surface
+      double      interface_refinement_width = 3;
+      std::string direct_solver              = "Amesos_Mumps";
       /// Stokes solves by FGMRES with a block preconditioner, else direct.
       bool         iterative_stokes      = false;
       double       stokes_tolerance      = 1e-8;
@@ -141,6 +143,15 @@ namespace Spheroid
       double
       level_set_error(const dealii::Function<dim> &exact,
                       const double                 band) const;
+
+      /// For verification of the refinement along the surface (all ranks).
+      struct SurfaceBand
+      {
+        unsigned int n_cells;      ///< active cells of the mesh
+        unsigned int n_coarse_cut; ///< cut cells coarser than the finest
+      };
+      SurfaceBand
+      surface_band() const;
 
     private:
       using Vector = dealii::TrilinosWrappers::MPI::Vector;
