@@ -94,7 +94,9 @@ namespace Spheroid
                         "surface is further than 2 width + 2 of them away "
                         "(the gap keeps a cell from flipping step by step). "
                         "The surface moves less than a cell a step, so 1 "
-                        "keeps it inside the finest cells.");
+                        "keeps it inside the finest cells, with about a third "
+                        "fewer cells than 3; 3 refines most of the inside of "
+                        "a sample on a coarse global mesh as well.");
       prm.declare_entry("Pressure element",
                         "discontinuous linear",
                         Patterns::Selection(

@@ -11,8 +11,8 @@
 // step); p4est keeps neighbours within one level.  The surface moves less
 // than a cell a step (the interface Courant limit), so adapting after
 // every accepted step keeps it inside the finest band even for w = 1; the
-// wider default also refines the sample's inside, which on a coarse global
-// mesh is worth about 0.5 % of the paper scene's peak force.  phi is a signed
+// wider default also refines the sample's inside, which on cells of R/4
+// is worth 0.6 to 0.7 % of the paper scene's peak force.  phi is a signed
 // distance (reinitialisation), so |phi| is the distance.
 
 #include <deal.II/distributed/solution_transfer.h>
