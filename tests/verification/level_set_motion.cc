@@ -150,8 +150,8 @@ namespace
   /// Checks that the sample of @p prm_text starts with the area @p area,
   /// moves it with @p velocity for @p n_steps steps of @p dt and checks it
   /// against @p exact at the end (errors in cells of size @p h); returns
-  /// the mesh's cell count at the end.
-  unsigned int
+  /// the mesh's band of refinement at the end.
+  Spheroid::Fluid::FluidModel<2>::SurfaceBand
   check_motion(const std::string &what,
                const std::string &prm_text,
                const double       area,
@@ -187,13 +187,7 @@ namespace
     Testing::check_below("signed-distance error within 3 cells / cell",
                          fluid.level_set_error(exact, 3 * h) / h,
                          level_set_bound);
-    // With Interface refinement the surface must stay inside the finest
-    // cells however narrow their band.
-    const auto band = fluid.surface_band();
-    Testing::check_below("cut cells coarser than the finest",
-                         band.n_coarse_cut,
-                         0.5);
-    return band.n_cells;
+    return fluid.surface_band();
   }
 } // namespace
 
@@ -221,32 +215,38 @@ main(int argc, char **argv)
   // every step: the band follows the disk, refining ahead and coarsening
   // behind it, and the fields go over to each new mesh (errors in the
   // finer cells, R/32; the step is the same, 0.8 of them).
-  const unsigned int wide_band_cells = check_motion(
-    "disk translated by 8 cells, refined along its surface",
-    scene("ellipse", 2 * R, "translation-refined", "Crank-Nicolson", 1),
-    numbers::PI * R * R,
-    Translation(),
-    20,
-    dt,
-    TranslatedDisk(20 * dt),
-    0.05,
-    0.05,
-    cell / 2);
+  const auto translate_refined = [&](const std::string &what,
+                                     const std::string &name,
+                                     const double       band_width) {
+    const auto band = check_motion(
+      what,
+      scene("ellipse", 2 * R, name, "Crank-Nicolson", 1, band_width),
+      numbers::PI * R * R,
+      Translation(),
+      20,
+      dt,
+      TranslatedDisk(20 * dt),
+      0.05,
+      0.05,
+      cell / 2);
+    // However narrow the band, the surface must stay in its finest cells.
+    Testing::check_below("cut cells coarser than the finest",
+                         band.n_coarse_cut,
+                         0.5);
+    return band.n_cells;
+  };
+  const unsigned int wide_band_cells =
+    translate_refined("disk translated by 8 cells, refined along its surface",
+                      "translation-refined",
+                      3);
 
   // The same on the narrowest band the entry allows (refined within half
   // a cell of the surface, coarsened beyond three): the surface moves 0.8
   // of the finest cells a step and must still find them refined ahead.
-  const unsigned int narrow_band_cells = check_motion(
-    "disk translated by 8 cells, refined along a narrow band",
-    scene("ellipse", 2 * R, "translation-narrow", "Crank-Nicolson", 1, 0.5),
-    numbers::PI * R * R,
-    Translation(),
-    20,
-    dt,
-    TranslatedDisk(20 * dt),
-    0.05,
-    0.05,
-    cell / 2);
+  const unsigned int narrow_band_cells =
+    translate_refined("disk translated by 8 cells, refined along a narrow band",
+                      "translation-narrow",
+                      0.5);
   Testing::check_below("narrow band's cells / wide band's cells",
                        1. * narrow_band_cells / wide_band_cells,
                        0.9);
