@@ -1,7 +1,6 @@
 #include <deal.II/base/exceptions.h>
 #include <deal.II/base/utilities.h>
 
-#include <deal.II/lac/solver_cg.h>
 #include <deal.II/lac/solver_control.h>
 #include <deal.II/lac/solver_gmres.h>
 #include <deal.II/lac/trilinos_index_access.h>
@@ -185,6 +184,7 @@ namespace Spheroid
       velocity_block.reinit(velocity_pattern);
       gradient_block.reinit(gradient_pattern);
       divergence_block.reinit(divergence_pattern);
+      make_multigrid_pattern();
 
       velocity_in_full.clear();
       pressure_in_full.clear();
@@ -199,6 +199,105 @@ namespace Spheroid
       pressure_tmp.reinit(pressure_owned, comm);
       pressure_tmp2.reinit(pressure_owned, comm);
       patterns_made = true;
+    }
+
+
+
+    void
+    StokesSolver::make_multigrid_pattern()
+    {
+      // The component of each velocity DoF, owned (from the constant modes:
+      // mode c is 1 exactly on the DoFs of component c) and then of every
+      // column of the velocity block (imported from the owning rank).
+      Vector owned_component(velocity_owned, comm);
+      {
+        unsigned int k = 0;
+        for (const types::global_dof_index i : velocity_owned)
+          {
+            for (unsigned int c = 0; c < constant_modes.size(); ++c)
+              if (constant_modes[c][k])
+                owned_component(i) = c;
+            ++k;
+          }
+      }
+      owned_component.compress(VectorOperation::insert);
+      const Epetra_CrsMatrix &epetra  = velocity_block.trilinos_matrix();
+      const Epetra_Map       &columns = epetra.ColMap();
+      IndexSet                column_set(velocity_owned.size());
+      for (int c = 0; c < columns.NumMyElements(); ++c)
+        column_set.add_index(TrilinosWrappers::global_index(columns, c));
+      column_set.add_indices(velocity_owned);
+      column_set.compress();
+      Vector column_component(velocity_owned, column_set, comm);
+      column_component = owned_component;
+      component_of_column.resize(columns.NumMyElements());
+      for (int c = 0; c < columns.NumMyElements(); ++c)
+        component_of_column[c] = static_cast<unsigned int>(
+          column_component(TrilinosWrappers::global_index(columns, c)));
+
+      TrilinosWrappers::SparsityPattern    pattern(velocity_owned,
+                                                velocity_owned,
+                                                comm);
+      std::vector<types::global_dof_index> same_component;
+      for (int r = 0; r < epetra.NumMyRows(); ++r)
+        {
+          int  n_entries;
+          int *local_columns;
+          epetra.Graph().ExtractMyRowView(r, n_entries, local_columns);
+          const types::global_dof_index row =
+            TrilinosWrappers::global_index(epetra.RowMap(), r);
+          const unsigned int row_component =
+            component_of_column[epetra.ColMap().LID(static_cast<int>(row))];
+          same_component.clear();
+          for (int k = 0; k < n_entries; ++k)
+            if (component_of_column[local_columns[k]] == row_component)
+              same_component.push_back(
+                TrilinosWrappers::global_index(columns, local_columns[k]));
+          pattern.add_entries(row,
+                              same_component.begin(),
+                              same_component.end());
+        }
+      pattern.compress();
+      velocity_multigrid_block.reinit(pattern);
+    }
+
+
+
+    void
+    StokesSolver::copy_multigrid_block()
+    {
+      // The scaled velocity block without the couplings between
+      // components.
+      const Epetra_CrsMatrix &epetra = velocity_block.trilinos_matrix();
+      velocity_multigrid_block       = 0;
+      std::vector<types::global_dof_index> columns;
+      std::vector<double>                  values;
+      for (int r = 0; r < epetra.NumMyRows(); ++r)
+        {
+          int     n_entries;
+          double *row_values;
+          int    *local_columns;
+          epetra.ExtractMyRowView(r, n_entries, row_values, local_columns);
+          const types::global_dof_index row =
+            TrilinosWrappers::global_index(epetra.RowMap(), r);
+          const unsigned int row_component =
+            component_of_column[epetra.ColMap().LID(static_cast<int>(row))];
+          columns.clear();
+          values.clear();
+          for (int k = 0; k < n_entries; ++k)
+            if (component_of_column[local_columns[k]] == row_component)
+              {
+                columns.push_back(
+                  TrilinosWrappers::global_index(epetra.ColMap(),
+                                                 local_columns[k]));
+                values.push_back(row_values[k]);
+              }
+          velocity_multigrid_block.set(row,
+                                       columns.size(),
+                                       columns.data(),
+                                       values.data());
+        }
+      velocity_multigrid_block.compress(VectorOperation::insert);
     }
 
 
@@ -309,10 +408,16 @@ namespace Spheroid
       TrilinosWrappers::PreconditionAMG::AdditionalData velocity_data =
         multigrid_data(true);
       velocity_data.constant_modes = constant_modes;
-      velocity_multigrid.initialize(velocity_block, velocity_data);
-      // The Laplacian's cycle with a Chebyshev smoother of degree 4 (it
-      // halved the CG iterations against degree 2 in the first trials,
-      // before the scaling).
+      // Three sweeps: on the decoupled block a sweep costs a third of one on
+      // A, and the third one saved more iterations than it cost (paper
+      // scene's R/16 octant, the first step: 78, 72 and 62 iterations for
+      // the first three solves against 89, 86 and 70 with two).
+      velocity_data.smoother_sweeps = 3;
+      copy_multigrid_block();
+      velocity_multigrid.initialize(velocity_multigrid_block, velocity_data);
+      // The Laplacian's cycle with a Chebyshev smoother of degree 4 (as the
+      // single cycle for L^-1, on the first solve of the R/16 octant: 89
+      // FGMRES iterations against 205 with degree 2 and 94 with degree 6).
       TrilinosWrappers::PreconditionAMG::AdditionalData pressure_data =
         multigrid_data(false);
       pressure_data.smoother_sweeps = 4;
@@ -403,34 +508,26 @@ namespace Spheroid
     {
       // L^-1 (B A B^T) L^-1 r, the scaled BFBt with D = I.
       Vector t(r), u1(velocity_tmp2), u2(velocity_tmp2);
-      solve_pressure_laplacian(t, r);
+      apply_pressure_laplacian_inverse(t, r);
       gradient_block.vmult(u1, t);
       velocity_block.vmult(u2, u1);
       divergence_block.vmult(t, u2);
-      solve_pressure_laplacian(z, t);
+      apply_pressure_laplacian_inverse(z, t);
     }
 
 
 
     void
-    StokesSolver::solve_pressure_laplacian(Vector &z, const Vector &r) const
+    StokesSolver::apply_pressure_laplacian_inverse(Vector       &z,
+                                                   const Vector &r) const
     {
-      // A few CG iterations, to a reduction of 0.1: L^-1 enters the Schur
-      // approximation twice, so a rough one costs outer iterations (exact
-      // L solves halved them on the axisymmetric R/16 sphere), a tight one
-      // time (3D octant, R/8, first step: 428 FGMRES iterations in 52 s at
-      // 0.1, 397 in 83 s at 1e-3).
-      SolverControl    control(200, 0.1 * r.l2_norm(), false, false);
-      SolverCG<Vector> cg(control);
-      z = 0;
-      try
-        {
-          cg.solve(pressure_laplacian, z, r, pressure_multigrid);
-        }
-      catch (const SolverControl::NoConvergence &)
-        {
-          // An inexact L^-1 is still a preconditioner (FGMRES).
-        }
+      // One multigrid cycle.  L^-1 enters the Schur approximation twice, so
+      // a rougher one costs outer iterations, but CG on L to a reduction of
+      // 0.1 (3 iterations a solve) cost more than it saved: on the paper
+      // scene's 3D octant with R/16 at the surface (126k flow DoFs, the
+      // first step's 4 solves) 309 FGMRES iterations with one cycle
+      // against 243 with CG, in 0.6 times the time.
+      pressure_multigrid.vmult(z, r);
     }
 
 

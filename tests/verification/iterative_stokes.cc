@@ -7,19 +7,21 @@
 // - The axisymmetric sphere with one level of refinement at its surface
 //   (hanging nodes, a mesh that follows the surface) through a short
 //   compression, hold and slow release (the plate lets go of the sample):
-//   the two solvers agree within 8.7e-6 of the peak force (bound 5e-5).
+//   the two solvers agree within 1.6e-6 of the peak force (bound 5e-5).
 // - A 3D octant of a cylinder on cells of R/4, the first 3 s of the
 //   compression, the scene the iterative solver is for.  Here the answers
-//   agree only to 0.3 % of the peak force and 4.4e-5 of the height (bounds
+//   agree only to 0.05 % of the peak force and 9.1e-6 of the height (bounds
 //   1 % and 2e-4): on this coarse mesh a few surface points sit within
 //   rounding of a plate's face, and the solver's tolerance decides on
 //   which side they land (tightening it to 1e-10 and 1e-12 moved the
 //   force by as much, in both directions); so the number of Stokes solves
 //   may differ too.
 //
-// The iterations per Stokes solve are bounded at about 1.5 times the
-// measured mean (31 in 3D, 85 in the axisymmetric scene), a guard of the
-// preconditioner's quality.
+// The iterations per Stokes solve are bounded, a guard of the
+// preconditioner's quality: measured means 30 in 3D (bound 60) and 112 in
+// the axisymmetric scene (bound 150; 85 with CG on the pressure
+// Laplacian, whose single multigrid cycle costs more iterations there; the
+// direct solver is the one for 2D).
 
 #include "verification_tools.h"
 

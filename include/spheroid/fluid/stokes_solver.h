@@ -32,7 +32,12 @@ namespace Spheroid
      *
      *   (B A^-1 B^T)^-1 ~ L^-1 (B D^-1 A D^-1 B^T) L^-1,  L = B D^-1 B^T,
      *
-     * D = diag(A), each L^-1 a few CG iterations with a multigrid cycle.  D
+     * D = diag(A), each L^-1 one multigrid cycle.  The velocity's cycle
+     * works on A without the couplings between velocity components (a third
+     * of its entries in 3D, each component's block stays positive
+     * definite): in 3D its set-up and its cycles cost a third as much, for
+     * about as many outer iterations (the full A still enters FGMRES and the
+     * BFBt).  D
      * carries what a viscosity-weighted pressure mass matrix misses: the
      * elastic stiffness H Q dt of the sample (seven orders of magnitude above
      * the ambient viscosity) and the plates' penalty forcing.
@@ -97,14 +102,20 @@ namespace Spheroid
       copy_blocks(const Matrix &matrix);
       void
       make_block_patterns(const Matrix &matrix);
+      /// The pattern of velocity_multigrid_block (and component_of_column).
+      void
+      make_multigrid_pattern();
+      /// velocity_multigrid_block from the (scaled) velocity block.
+      void
+      copy_multigrid_block();
       void
       build_preconditioner();
       /// z = (B A^-1 B^T)^-1 r, approximately.
       void
       apply_schur_inverse(Vector &z, const Vector &r) const;
-      /// z = L^-1 r by CG with the multigrid cycle.
+      /// z = L^-1 r, approximately: one multigrid cycle.
       void
-      solve_pressure_laplacian(Vector &z, const Vector &r) const;
+      apply_pressure_laplacian_inverse(Vector &z, const Vector &r) const;
       void
       split(const Vector &full, Vector &velocity, Vector &pressure) const;
       void
@@ -124,7 +135,12 @@ namespace Spheroid
       const Matrix *system = nullptr;
       Matrix        velocity_block, gradient_block, divergence_block;
       Matrix        pressure_laplacian;
-      Vector        inverse_velocity_diagonal;
+      /// The velocity block without the couplings between velocity
+      /// components: what the multigrid cycle works on.
+      Matrix velocity_multigrid_block;
+      /// The velocity component of each local column of velocity_block.
+      std::vector<unsigned int> component_of_column;
+      Vector                    inverse_velocity_diagonal;
       /// Diagonal scaling of the full system.
       Vector scaling;
 
