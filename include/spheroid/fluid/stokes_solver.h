@@ -32,15 +32,16 @@ namespace Spheroid
      *
      *   (B A^-1 B^T)^-1 ~ L^-1 (B D^-1 A D^-1 B^T) L^-1,  L = B D^-1 B^T,
      *
-     * D = diag(A), each L^-1 one multigrid cycle.  The velocity's cycle
-     * works on A without the couplings between velocity components (a third
-     * of its entries in 3D, each component's block stays positive
-     * definite): in 3D its set-up and its cycles cost a third as much, for
-     * about as many outer iterations (the full A still enters FGMRES and the
-     * BFBt).  D
-     * carries what a viscosity-weighted pressure mass matrix misses: the
-     * elastic stiffness H Q dt of the sample (seven orders of magnitude above
-     * the ambient viscosity) and the plates' penalty forcing.
+     * D = diag(A), each L^-1 one multigrid cycle.  D carries what a
+     * viscosity-weighted pressure mass matrix misses: the elastic stiffness
+     * H Q dt of the sample (seven orders of magnitude above the ambient
+     * viscosity) and the plates' penalty forcing.
+     *
+     * The velocity's cycle works on A without the couplings between
+     * velocity components (a third of its entries in 3D; each component's
+     * block stays positive definite): its set-up and its cycles cost about a
+     * third as much, for about as many outer iterations (the full A still
+     * enters FGMRES and the BFBt).
      *
      * The blocks are copied out of the monolithic matrix at each solve; their
      * sparsity patterns are kept until reset().  Needs a pressure without
