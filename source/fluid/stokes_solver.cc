@@ -98,6 +98,35 @@ namespace Spheroid
         return row;
       }
 
+      /// Reads the row of local index @p local_row of the velocity block
+      /// without its couplings to other velocity components
+      /// (@p component_of_column: the component of each local column).
+      void
+      read_same_component_row(
+        const Epetra_CrsMatrix          &matrix,
+        const int                        local_row,
+        const std::vector<unsigned int> &component_of_column,
+        MatrixRow                       &row)
+      {
+        int     n_entries;
+        double *values;
+        int    *local_columns;
+        matrix.ExtractMyRowView(local_row, n_entries, values, local_columns);
+        row.index = TrilinosWrappers::global_index(matrix.RowMap(), local_row);
+        const unsigned int row_component =
+          component_of_column[matrix.ColMap().LID(static_cast<int>(row.index))];
+        row.columns.clear();
+        row.values.clear();
+        for (int k = 0; k < n_entries; ++k)
+          if (component_of_column[local_columns[k]] == row_component)
+            {
+              row.columns.push_back(
+                TrilinosWrappers::global_index(matrix.ColMap(),
+                                               local_columns[k]));
+              row.values.push_back(values[k]);
+            }
+      }
+
       /// The multigrid settings of both blocks.
       TrilinosWrappers::PreconditionAMG::AdditionalData
       multigrid_data(const bool quadratic)
@@ -235,27 +264,16 @@ namespace Spheroid
         component_of_column[c] = static_cast<unsigned int>(
           column_component(TrilinosWrappers::global_index(columns, c)));
 
-      TrilinosWrappers::SparsityPattern    pattern(velocity_owned,
+      TrilinosWrappers::SparsityPattern pattern(velocity_owned,
                                                 velocity_owned,
                                                 comm);
-      std::vector<types::global_dof_index> same_component;
+      MatrixRow                         row;
       for (int r = 0; r < epetra.NumMyRows(); ++r)
         {
-          int  n_entries;
-          int *local_columns;
-          epetra.Graph().ExtractMyRowView(r, n_entries, local_columns);
-          const types::global_dof_index row =
-            TrilinosWrappers::global_index(epetra.RowMap(), r);
-          const unsigned int row_component =
-            component_of_column[epetra.ColMap().LID(static_cast<int>(row))];
-          same_component.clear();
-          for (int k = 0; k < n_entries; ++k)
-            if (component_of_column[local_columns[k]] == row_component)
-              same_component.push_back(
-                TrilinosWrappers::global_index(columns, local_columns[k]));
-          pattern.add_entries(row,
-                              same_component.begin(),
-                              same_component.end());
+          read_same_component_row(epetra, r, component_of_column, row);
+          pattern.add_entries(row.index,
+                              row.columns.begin(),
+                              row.columns.end());
         }
       pattern.compress();
       velocity_multigrid_block.reinit(pattern);
@@ -268,34 +286,18 @@ namespace Spheroid
     {
       // The scaled velocity block without the couplings between
       // components.
-      const Epetra_CrsMatrix &epetra = velocity_block.trilinos_matrix();
-      velocity_multigrid_block       = 0;
-      std::vector<types::global_dof_index> columns;
-      std::vector<double>                  values;
-      for (int r = 0; r < epetra.NumMyRows(); ++r)
+      velocity_multigrid_block = 0;
+      MatrixRow row;
+      for (int r = 0; r < velocity_block.trilinos_matrix().NumMyRows(); ++r)
         {
-          int     n_entries;
-          double *row_values;
-          int    *local_columns;
-          epetra.ExtractMyRowView(r, n_entries, row_values, local_columns);
-          const types::global_dof_index row =
-            TrilinosWrappers::global_index(epetra.RowMap(), r);
-          const unsigned int row_component =
-            component_of_column[epetra.ColMap().LID(static_cast<int>(row))];
-          columns.clear();
-          values.clear();
-          for (int k = 0; k < n_entries; ++k)
-            if (component_of_column[local_columns[k]] == row_component)
-              {
-                columns.push_back(
-                  TrilinosWrappers::global_index(epetra.ColMap(),
-                                                 local_columns[k]));
-                values.push_back(row_values[k]);
-              }
-          velocity_multigrid_block.set(row,
-                                       columns.size(),
-                                       columns.data(),
-                                       values.data());
+          read_same_component_row(velocity_block.trilinos_matrix(),
+                                  r,
+                                  component_of_column,
+                                  row);
+          velocity_multigrid_block.set(row.index,
+                                       row.columns.size(),
+                                       row.columns.data(),
+                                       row.values.data());
         }
       velocity_multigrid_block.compress(VectorOperation::insert);
     }
