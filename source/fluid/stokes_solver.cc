@@ -527,8 +527,9 @@ namespace Spheroid
       // a rougher one costs outer iterations, but CG on L to a reduction of
       // 0.1 (3 iterations a solve) cost more than it saved: on the paper
       // scene's 3D octant with R/16 at the surface (126k flow DoFs, the
-      // first step's 4 solves) 309 FGMRES iterations with one cycle
-      // against 243 with CG, in 0.6 times the time.
+      // first step's 4 solves, two velocity sweeps) 309 FGMRES iterations
+      // with one cycle against 262 with CG, at 0.07 against 0.11 s an
+      // iteration (the two L^-1 were 70 % of an iteration with CG).
       pressure_multigrid.vmult(z, r);
     }
 
