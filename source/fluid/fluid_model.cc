@@ -127,7 +127,8 @@ namespace Spheroid
                         Patterns::Double(1e-14, 1e-2),
                         "Iterative Stokes solver: reduction of the residual "
                         "of the scaled system, relative to its right-hand "
-                        "side.");
+                        "side (its square root for the contact iterates "
+                        "that follow a change of the pushed points).");
       prm.declare_entry("Maximum Stokes solver iterations",
                         "300",
                         Patterns::Integer(10, 10000),
@@ -471,24 +472,32 @@ namespace Spheroid
 
       //    Iterated until the set of pushed sample points is fixed.
       //    Only the contact on the surface changes between the iterates.
+      //    The iterative solver solves an iterate that follows a change of
+      //    that set loosely (it only decides which points are pushed), and
+      //    solves again to the tolerance once the set stays: the step's
+      //    first solve is to the tolerance, since the last step's set is
+      //    mostly right.
       assemble_flow();
       Vector previous(flow_solution);
-      krylov_iterations = 0;
+      krylov_iterations     = 0;
+      bool last_solve_loose = false;
       for (contact_iterations = 1;; ++contact_iterations)
         {
           assemble_contact(previous);
-          if (contact_iterations > 1 && measures.switched_points == 0)
+          const bool settled =
+            contact_iterations > 1 && measures.switched_points == 0;
+          if (settled && !last_solve_loose)
             break;
+          last_solve_loose =
+            parameters.iterative_stokes && contact_iterations > 1 && !settled;
           {
             TimerOutput::Scope scope(context.timer, "flow solve");
             if (parameters.iterative_stokes)
               {
                 // The last iterate (or step) is the initial guess.
-                flow_owned_solution = flow_solution;
-                const StokesSolver::Report report =
-                  iterative_flow_solver.solve(flow_matrix,
-                                              flow_owned_solution,
-                                              flow_rhs);
+                flow_owned_solution               = flow_solution;
+                const StokesSolver::Report report = iterative_flow_solver.solve(
+                  flow_matrix, flow_owned_solution, flow_rhs, last_solve_loose);
                 krylov_iterations += report.iterations;
                 if (!report.converged)
                   {

@@ -429,7 +429,10 @@ namespace Spheroid
 
 
     StokesSolver::Report
-    StokesSolver::solve(const Matrix &matrix, Vector &x, const Vector &rhs)
+    StokesSolver::solve(const Matrix &matrix,
+                        Vector       &x,
+                        const Vector &rhs,
+                        const bool    loose)
     {
       if (!patterns_made || system != &matrix)
         make_block_patterns(matrix);
@@ -450,7 +453,8 @@ namespace Spheroid
       }
       const double  rhs_norm = scaled_rhs.l2_norm();
       Report        report;
-      SolverControl control(max_iterations, tolerance * rhs_norm, false, false);
+      const double  reduction = loose ? std::sqrt(tolerance) : tolerance;
+      SolverControl control(max_iterations, reduction * rhs_norm, false, false);
       SolverFGMRES<Vector> fgmres(
         control, SolverFGMRES<Vector>::AdditionalData(max_iterations));
       try

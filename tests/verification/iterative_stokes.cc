@@ -7,21 +7,25 @@
 // - The axisymmetric sphere with one level of refinement at its surface
 //   (hanging nodes, a mesh that follows the surface) through a short
 //   compression, hold and slow release (the plate lets go of the sample):
-//   the two solvers agree within 1.6e-6 of the peak force (bound 5e-5).
+//   the two solvers agree within 8.9e-6 of the peak force (bound 5e-5).
 // - A 3D octant of a cylinder on cells of R/4, the first 3 s of the
 //   compression, the scene the iterative solver is for.  Here the answers
-//   agree only to 0.05 % of the peak force and 9.1e-6 of the height (bounds
-//   1 % and 2e-4): on this coarse mesh a few surface points sit within
-//   rounding of a plate's face, and the solver's tolerance decides on
-//   which side they land (tightening it to 1e-10 and 1e-12 moved the
-//   force by as much, in both directions); so the number of Stokes solves
-//   may differ too.
+//   agree only to 0.055 % of the peak force and 8.9e-6 of the height
+//   (bounds 1 % and 2e-4): on this coarse mesh a few surface points sit
+//   within rounding of a plate's face, and the solver's tolerance decides
+//   on which side they land (tightening it to 1e-10 and 1e-12 moved the
+//   force by as much, in both directions).
 //
-// The iterations per Stokes solve are bounded, a guard of the
-// preconditioner's quality: measured means 30 in 3D (bound 60) and 112 in
-// the axisymmetric scene (bound 150; 85 with CG on the pressure
-// Laplacian, whose single multigrid cycle costs more iterations there; the
-// direct solver is the one for 2D).
+// The FGMRES iterations per time step are bounded, a guard of the
+// preconditioner's quality and of the loose contact iterates: measured
+// means 75 in 3D (bound 120; 120 when every contact iterate was solved to
+// the tolerance) and 249 in the axisymmetric scene (bound 350; 329), where
+// the single multigrid cycle on the pressure Laplacian costs more
+// iterations than in 3D (the direct solver is the one for 2D).  The
+// iterative solver makes more Stokes solves than the direct one (61
+// against 44 in the axisymmetric scene): a loose iterate can move a point
+// that the next one moves back, and the set of pushed points is confirmed
+// by a solve to the tolerance.
 
 #include "verification_tools.h"
 
@@ -94,8 +98,7 @@ namespace
   compare(const std::string &name,
           const std::string &scene,
           const double       agreement_bound,
-          const double       iteration_bound,
-          const double       solves_bound)
+          const double       iteration_bound)
   {
     deallog << name << std::endl;
     const Spheroid::IO::StatisticsData direct = Testing::run_scene(
@@ -125,16 +128,12 @@ namespace
                                                  direct.column("height"),
                                                  initial_height),
                          agreement_bound / 50);
-    const double solves = column_sum(iterative, "linear_iterations");
-    Testing::check_below("FGMRES iterations per Stokes solve",
-                         column_sum(iterative, "krylov_iterations") / solves,
+    // Per time step, not per solve: the loose contact iterates make the
+    // mean per solve small without saying how much a step costs.
+    const double steps = iterative.column("time").size() - 1;
+    Testing::check_below("FGMRES iterations per time step",
+                         column_sum(iterative, "krylov_iterations") / steps,
                          iteration_bound);
-    // The contact iterations: the same where no surface point sits at a
-    // plate's face within the solver's tolerance.
-    Testing::check_below(
-      "|difference in Stokes solves| / Stokes solves",
-      std::abs(solves - column_sum(direct, "linear_iterations")) / solves,
-      solves_bound);
   }
 } // namespace
 
@@ -149,6 +148,6 @@ main(int argc, char **argv)
   deallog.attach(logfile);
   deallog.depth_console(0);
 
-  compare("refined-sphere", refined_sphere, 5e-5, 150, 2e-2);
-  compare("octant-cylinder", octant_cylinder, 1e-2, 60, 0.2);
+  compare("refined-sphere", refined_sphere, 5e-5, 350);
+  compare("octant-cylinder", octant_cylinder, 1e-2, 120);
 }

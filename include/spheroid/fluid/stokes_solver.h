@@ -80,10 +80,13 @@ namespace Spheroid
       reset();
 
       /// Solves matrix x = rhs; @p x (owned) is also the initial guess.
+      /// @p loose: to the square root of the tolerance (for an iterate
+      /// that only has to tell which points the plates push).
       Report
       solve(const dealii::TrilinosWrappers::SparseMatrix &matrix,
             dealii::TrilinosWrappers::MPI::Vector        &x,
-            const dealii::TrilinosWrappers::MPI::Vector  &rhs);
+            const dealii::TrilinosWrappers::MPI::Vector  &rhs,
+            const bool                                    loose = false);
 
       /// Applies the scaled system matrix (for the Krylov method).
       void
