@@ -1,8 +1,8 @@
 // Checks the fluid's iterative Stokes solver (Fluid solver/Stokes solver =
 // iterative: FGMRES on the scaled system, multigrid on the velocity block,
 // scaled BFBt for the Schur complement) against the direct solver on the
-// same scenes: the answers agree, and the preconditioner keeps the
-// iterations per solve low.
+// same scenes: the answers agree, and the preconditioner and the loose
+// contact iterates keep the iterations per time step low.
 //
 // - The axisymmetric sphere with one level of refinement at its surface
 //   (hanging nodes, a mesh that follows the surface) through a short
