@@ -44,7 +44,7 @@ namespace Spheroid
                         "Half-width of the smoothed sample and plate "
                         "indicators, in cells.");
       prm.declare_entry("Maximum contact iterations",
-                        "12",
+                        "20",
                         Patterns::Integer(1, 100),
                         "Stokes solves per step to settle which sample points "
                         "the plates push; more counts as a failed step.");

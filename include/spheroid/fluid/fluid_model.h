@@ -39,7 +39,7 @@ namespace Spheroid
 
       double       ambient_viscosity      = 1e-2;
       double       interface_thickness    = 1;
-      unsigned int max_contact_iterations = 12;
+      unsigned int max_contact_iterations = 20;
       double       max_interface_courant  = 1;
       bool         reinitialise_level_set = true;
       bool         extend_tensors         = true;
