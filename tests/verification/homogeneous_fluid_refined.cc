@@ -11,7 +11,9 @@
 // force error 1.3 % of the peak, at the end of the compression (asserted:
 // 2 %; with dt = 0.5 s it is 2.3 %), 1.1 % at the end of the hold; heights
 // within 0.35 % of the initial height (asserted: 1 %); eq. 21 within 0.4 %
-// of the largest force (asserted: 1 %).
+// of the largest force (asserted: 1 %).  (Measured with at most 12 Stokes
+// solves a step; with the present 20 the step to 99.75 s, which needs 15,
+// is no longer cut, and the run has 529 rows instead of 531.)
 //
 // The ambient medium's viscosity is small here because in the slow release
 // the medium that must flow into the opening gap between plate and sample
