@@ -474,9 +474,9 @@ namespace Spheroid
       //    Only the contact on the surface changes between the iterates.
       //    The iterative solver solves an iterate that follows a change of
       //    that set loosely (it only decides which points are pushed), and
-      //    solves again to the tolerance once the set stays: the step's
-      //    first solve is to the tolerance, since the last step's set is
-      //    mostly right.
+      //    solves again to the tolerance once the set stays.  The step's
+      //    first solve is to the tolerance: where the last step's set
+      //    holds, it is the step's only solve.
       assemble_flow();
       Vector previous(flow_solution);
       krylov_iterations     = 0;
