@@ -298,7 +298,7 @@ namespace Spheroid
 
     template <int dim>
     void
-    FluidModel<dim>::assemble_contact(const Vector &previous_iterate)
+    FluidModel<dim>::assemble_contact(const bool first_iterate)
     {
       TimerOutput::Scope scope(context.timer, "flow contact assembly");
       flow_matrix.copy_from(flow_bulk_matrix);
@@ -309,6 +309,12 @@ namespace Spheroid
       flow_rhs.compress(VectorOperation::insert);
       // (The ambient parts follow from the final iterate.)
       measures = FlowMeasures();
+      if (first_iterate)
+        {
+          contact_set.clear();
+          contact_points.clear();
+          contact_sides.clear();
+        }
       if (plates.plates.empty())
         return;
 
@@ -334,7 +340,7 @@ namespace Spheroid
             cell_matrix = 0;
             cell_rhs    = 0;
             add_surface_contact(
-              cell, surface, cell_matrix, cell_rhs, previous_iterate);
+              cell, surface, cell_matrix, cell_rhs, first_iterate);
             cell->get_dof_indices(dof_indices);
             flow_constraints.distribute_local_to_global(
               cell_matrix, cell_rhs, dof_indices, flow_matrix, flow_rhs);
@@ -473,6 +479,27 @@ namespace Spheroid
 
 
     template <int dim>
+    void
+    FluidModel<dim>::remember_contact_set()
+    {
+      for (unsigned int k = 0; k < 2; ++k)
+        {
+          const int side = (k == 0 ? plates.upper.side : -plates.upper.side);
+          std::vector<Point<dim>> points;
+          std::vector<bool>       pushed;
+          for (unsigned int i = 0; i < contact_points.size(); ++i)
+            if (contact_sides[i] == side)
+              {
+                points.push_back(contact_points[i]);
+                pushed.push_back(contact_set[i]);
+              }
+          last_contact_set[k].remember(std::move(points), std::move(pushed));
+        }
+    }
+
+
+
+    template <int dim>
     bool
     FluidModel<dim>::is_cut(
       const typename DoFHandler<dim>::active_cell_iterator &scalar_cell) const
@@ -491,7 +518,7 @@ namespace Spheroid
       const NonMatching::ImmersedSurfaceQuadrature<dim>    &surface_quadrature,
       FullMatrix<double>                                   &cell_matrix,
       dealii::Vector<double>                               &cell_rhs,
-      const Vector                                         &previous_iterate)
+      const bool                                            first_iterate)
     {
       // The rigid-plate law of the solid on the sample's surface: a surface
       // point that will be through a plate at the end of the step,
@@ -507,10 +534,8 @@ namespace Spheroid
         update_values | update_quadrature_points | update_JxW_values);
       // The DoFHandler form of reinit, for the function values below.
       surface_values.reinit(typename DoFHandler<dim>::cell_iterator(cell));
-      std::vector<Tensor<1, dim>> v_now(surface_quadrature.size()),
-        v_before(surface_quadrature.size());
+      std::vector<Tensor<1, dim>> v_now(surface_quadrature.size());
       surface_values[velocity].get_function_values(flow_solution, v_now);
-      surface_values[velocity].get_function_values(previous_iterate, v_before);
       const bool sticking =
         (context.contact.friction == Contact::Friction::sticking);
       const unsigned int n_dofs = flow_fe.n_dofs_per_cell();
@@ -527,18 +552,47 @@ namespace Spheroid
               v_plate[dim - 1] = plate.side * plate_velocity;
               // x is where the surface is at t_n, the plate is where it
               // will be at t_n+1, and the surface gets there with v.
-              const double depth   = plate.side * (x[dim - 1] - plate.position);
-              const double gap_now = depth + step_length * (v_now[q] * n);
-              const double gap_before = depth + step_length * (v_before[q] * n);
-              const bool   active     = gap_now > 0;
-              if (active != (gap_before > 0))
-                ++measures.switched_points;
+              const double depth  = plate.side * (x[dim - 1] - plate.position);
+              const double gap    = depth + step_length * (v_now[q] * n);
+              bool         active = gap > 0;
+              if (first_iterate)
+                {
+                  // The last step's velocity alone predicts the set
+                  // poorly on a plate's face: there v.n is a sliver of
+                  // either sign, held near zero relative to the plate, and
+                  // judged by it a third of the face started free in the
+                  // paper scene's hold (all of it at the hold's first
+                  // step, where v is still the plate's), and the iterates
+                  // swung by hundreds of points before they settled.  The
+                  // set itself hardly changes from step to step: a point
+                  // whose nearest point on the last step's surface was
+                  // pushed starts pushed, and the next iterate frees it if
+                  // the plate pulled.
+                  const std::optional<bool> pushed_before =
+                    last_contact_set[plate.side == plates.upper.side ? 0 : 1]
+                      .recall(x, minimal_cell_size);
+                  active = active || pushed_before.value_or(false);
+                  contact_points.push_back(x);
+                  contact_sides.push_back(plate.side);
+                  contact_set.push_back(active);
+                }
+              else
+                {
+                  const std::size_t point =
+                    measures.active_points + measures.free_points;
+                  if (active != contact_set[point])
+                    ++measures.switched_points;
+                  contact_set[point] = active;
+                }
               if (!active)
-                continue;
+                {
+                  ++measures.free_points;
+                  continue;
+                }
               ++measures.active_points;
               (plate.side == plates.upper.side ? measures.force :
                                                  measures.lower_force) +=
-                surface_penalty * gap_now * JxW;
+                surface_penalty * gap * JxW;
               // Traction on the sample: -kappa_s (depth + dt (v - v_p).n) n.
               Tensor<2, dim> K = outer_product(n, n);
               if (sticking)

@@ -475,15 +475,14 @@ namespace Spheroid
       //    The iterative solver solves an iterate that follows a change of
       //    that set loosely (it only decides which points are pushed), and
       //    solves again to the tolerance once the set stays.  The step's
-      //    first solve is to the tolerance: where the last step's set
-      //    holds, it is the step's only solve.
+      //    first solve is to the tolerance: where its predicted set holds,
+      //    it is the step's only solve.
       assemble_flow();
-      Vector previous(flow_solution);
       krylov_iterations     = 0;
       bool last_solve_loose = false;
       for (contact_iterations = 1;; ++contact_iterations)
         {
-          assemble_contact(previous);
+          assemble_contact(contact_iterations == 1);
           const bool settled =
             contact_iterations > 1 && measures.switched_points == 0;
           if (settled && !last_solve_loose)
@@ -515,7 +514,6 @@ namespace Spheroid
               flow_solver.solve(flow_matrix, flow_owned_solution, flow_rhs);
           }
           flow_constraints.distribute(flow_owned_solution);
-          previous      = flow_solution;
           flow_solution = flow_owned_solution;
           ++status.n_linear_iterations;
           if (!std::isfinite(flow_owned_solution.l2_norm()))
@@ -532,6 +530,7 @@ namespace Spheroid
             }
         }
       status.n_nonlinear_iterations = contact_iterations;
+      remember_contact_set();
       measure_ambient_forces(flow_solution);
 
       // A surface that moves more than a cell or so in the step lands

@@ -7,10 +7,10 @@
 // - The axisymmetric sphere with one level of refinement at its surface
 //   (hanging nodes, a mesh that follows the surface) through a short
 //   compression, hold and slow release (the plate lets go of the sample):
-//   the two solvers agree within 8.9e-6 of the peak force (bound 5e-5).
+//   the two solvers agree within 2.6e-6 of the peak force (bound 5e-5).
 // - A 3D octant of a cylinder on cells of R/4, the first 3 s of the
 //   compression, the scene the iterative solver is for.  Here the answers
-//   agree only to 0.055 % of the peak force and 8.9e-6 of the height
+//   agree only to 0.039 % of the peak force and 1.2e-5 of the height
 //   (bounds 1 % and 2e-4): on this coarse mesh a few surface points sit
 //   within rounding of a plate's face, and the solver's tolerance decides
 //   on which side they land (tightening it to 1e-10 and 1e-12 moved the
@@ -18,12 +18,12 @@
 //
 // The FGMRES iterations per time step are bounded, a guard of the
 // preconditioner's quality and of the loose contact iterates: measured
-// means 75 in 3D (bound 120; 120 when every contact iterate was solved to
-// the tolerance) and 249 in the axisymmetric scene (bound 350; 329), where
+// means 66 in 3D (bound 120; 120 when every contact iterate was solved to
+// the tolerance) and 206 in the axisymmetric scene (bound 350; 329), where
 // the single multigrid cycle on the pressure Laplacian costs more
 // iterations than in 3D (the direct solver is the one for 2D).  The
-// iterative solver makes more Stokes solves than the direct one (61
-// against 44 in the axisymmetric scene): a loose iterate can move a point
+// iterative solver makes more Stokes solves than the direct one (57
+// against 43 in the axisymmetric scene): a loose iterate can move a point
 // that the next one moves back, and the set of pushed points is confirmed
 // by a solve to the tolerance.
 

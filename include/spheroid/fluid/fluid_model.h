@@ -15,12 +15,14 @@
 #include <deal.II/lac/vector.h>
 #include <deal.II/non_matching/quadrature_generator.h>
 
+#include <spheroid/contact/contact_set_memory.h>
 #include <spheroid/core/direct_solver.h>
 #include <spheroid/core/physics_model.h>
 #include <spheroid/core/simulation_context.h>
 #include <spheroid/fluid/fluid_law.h>
 #include <spheroid/fluid/stokes_solver.h>
 
+#include <array>
 #include <string>
 #include <vector>
 
@@ -67,7 +69,8 @@ namespace Spheroid
       double       lower_force         = 0;
       double       lower_ambient_force = 0;
       unsigned int active_points       = 0; ///< sample points pushed by a plate
-      unsigned int switched_points     = 0; ///< changed since the last iterate
+      unsigned int free_points     = 0; ///< sample points near a plate, free
+      unsigned int switched_points = 0; ///< changed since the last iterate
     };
 
     /// The flow inside the sample.
@@ -203,10 +206,12 @@ namespace Spheroid
       void
       assemble_flow();
       /// The system of one contact iterate: the bulk plus the plates on the
-      /// sample's surface, with the active set of the last iterate; sets
-      /// the contact's measures.
+      /// sample's surface, pushing the points that the current velocity
+      /// takes through a plate; sets the contact's measures.  The step's
+      /// @p first_iterate also pushes the points nearest to those the last
+      /// step pushed (last_contact_set).
       void
-      assemble_contact(const Vector &previous_iterate);
+      assemble_contact(const bool first_iterate);
       /// The plates' pull on the ambient medium in their regions, with the
       /// velocity of @p flow (the ambient parts of the measures).
       void
@@ -220,6 +225,9 @@ namespace Spheroid
                             const double              eps) const;
       double
       smoothing_width() const;
+      /// Stores the final contact iterate's set for the next step.
+      void
+      remember_contact_set();
       /// Whether the zero level set of the transported phi cuts the cell.
       bool
       is_cut(const typename dealii::DoFHandler<dim>::active_cell_iterator
@@ -232,7 +240,7 @@ namespace Spheroid
                                    &surface_quadrature,
         dealii::FullMatrix<double> &cell_matrix,
         dealii::Vector<double>     &cell_rhs,
-        const Vector               &previous_iterate);
+        const bool                  first_iterate);
       /// Surface tension on the sample's surface (Physics/Surface tension).
       void
       add_surface_tension(
@@ -351,7 +359,18 @@ namespace Spheroid
       /// Level of the uniform mesh that Interface refinement starts from.
       unsigned int base_level = 0;
       FlowMeasures measures;
-      unsigned int contact_iterations = 0;
+      /// Whether each surface point of this rank (in the order of
+      /// assemble_contact's loop, plate by plate) was pushed in the last
+      /// contact iterate: the points are the same in all iterates of a
+      /// step, and the switches between iterates end the iteration.
+      std::vector<bool> contact_set;
+      /// The points of contact_set, and the side of the plate of each.
+      std::vector<dealii::Point<dim>> contact_points;
+      std::vector<int>                contact_sides;
+      /// The set of the last step's final iterate, for the upper (0) and
+      /// the lower (1) plate.
+      std::array<Contact::ContactSetMemory<dim>, 2> last_contact_set;
+      unsigned int                                  contact_iterations = 0;
     };
   } // namespace Fluid
 } // namespace Spheroid
