@@ -475,20 +475,27 @@ namespace Spheroid
       //    The iterative solver solves an iterate that follows a change of
       //    that set loosely (it only decides which points are pushed), and
       //    solves again to the tolerance once the set stays.  The step's
-      //    first solve is to the tolerance: where its predicted set holds,
-      //    it is the step's only solve.
+      //    first solve is to the tolerance where the last step's first set
+      //    held (then it is likely the step's only solve), and loose after
+      //    a step whose set changed (where the compression's contact zone
+      //    grows, nearly every step; its tight first solve was half the
+      //    step's FGMRES iterations).
       assemble_flow();
-      krylov_iterations     = 0;
-      bool last_solve_loose = false;
+      krylov_iterations            = 0;
+      const bool first_solve_loose = !first_set_held;
+      first_set_held               = false;
+      bool set_changed             = false;
+      bool last_solve_loose        = false;
       for (contact_iterations = 1;; ++contact_iterations)
         {
           assemble_contact(contact_iterations == 1);
           const bool settled =
             contact_iterations > 1 && measures.switched_points == 0;
+          set_changed = set_changed || measures.switched_points > 0;
           if (settled && !last_solve_loose)
             break;
-          last_solve_loose =
-            parameters.iterative_stokes && contact_iterations > 1 && !settled;
+          last_solve_loose = parameters.iterative_stokes && !settled &&
+                             (contact_iterations > 1 || first_solve_loose);
           {
             TimerOutput::Scope scope(context.timer, "flow solve");
             if (parameters.iterative_stokes)
@@ -530,6 +537,7 @@ namespace Spheroid
             }
         }
       status.n_nonlinear_iterations = contact_iterations;
+      first_set_held                = !set_changed;
       remember_contact_set();
       measure_ambient_forces(flow_solution);
 

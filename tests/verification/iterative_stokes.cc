@@ -7,25 +7,26 @@
 // - The axisymmetric sphere with one level of refinement at its surface
 //   (hanging nodes, a mesh that follows the surface) through a short
 //   compression, hold and slow release (the plate lets go of the sample):
-//   the two solvers agree within 2.6e-6 of the peak force (bound 5e-5).
+//   the two solvers agree within 2.1e-6 of the peak force (4.4e-6 on two
+//   ranks; bound 5e-5).
 // - A 3D octant of a cylinder on cells of R/4, the first 3 s of the
 //   compression, the scene the iterative solver is for.  Here the answers
-//   agree only to 0.039 % of the peak force and 1.2e-5 of the height
-//   (bounds 1 % and 2e-4): on this coarse mesh a few surface points sit
-//   within rounding of a plate's face, and the solver's tolerance decides
-//   on which side they land (tightening it to 1e-10 and 1e-12 moved the
-//   force by as much, in both directions).
+//   agree only to 0.034 % of the peak force and 1.0e-5 of the height
+//   (0.11 % and 2.7e-5 on two ranks; bounds 1 % and 2e-4): on this coarse
+//   mesh a few surface points sit within rounding of a plate's face, and
+//   the solver's tolerance decides on which side they land (tightening it
+//   to 1e-10 and 1e-12 moved the force by as much, in both directions).
 //
 // The FGMRES iterations per time step are bounded, a guard of the
 // preconditioner's quality and of the loose contact iterates: measured
-// means 66 in 3D (bound 120; 120 when every contact iterate was solved to
-// the tolerance) and 206 in the axisymmetric scene (bound 350; 329), where
-// the single multigrid cycle on the pressure Laplacian costs more
-// iterations than in 3D (the direct solver is the one for 2D).  The
-// iterative solver makes more Stokes solves than the direct one (57
-// against 43 in the axisymmetric scene): a loose iterate can move a point
-// that the next one moves back, and the set of pushed points is confirmed
-// by a solve to the tolerance.
+// means 47 in 3D (bound 80; 66 when a step's first solve was always to
+// the tolerance, 120 when every contact iterate was) and 169 in the
+// axisymmetric scene (bound 250; 206 and 329), where the single multigrid
+// cycle on the pressure Laplacian costs more iterations than in 3D (the
+// direct solver is the one for 2D).  The iterative solver makes more
+// Stokes solves than the direct one in the axisymmetric scene (59 against
+// 43): a loose iterate can move a point that the next one moves back, and
+// the set of pushed points is confirmed by a solve to the tolerance.
 
 #include "verification_tools.h"
 
@@ -148,6 +149,6 @@ main(int argc, char **argv)
   deallog.attach(logfile);
   deallog.depth_console(0);
 
-  compare("refined-sphere", refined_sphere, 5e-5, 350);
-  compare("octant-cylinder", octant_cylinder, 1e-2, 120);
+  compare("refined-sphere", refined_sphere, 5e-5, 250);
+  compare("octant-cylinder", octant_cylinder, 1e-2, 80);
 }

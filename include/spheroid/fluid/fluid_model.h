@@ -371,6 +371,9 @@ namespace Spheroid
       /// the lower (1) plate.
       std::array<Contact::ContactSetMemory<dim>, 2> last_contact_set;
       unsigned int                                  contact_iterations = 0;
+      /// Whether the last step's first contact iterate had the final set
+      /// (then this step's first solve is likely its only one).
+      bool first_set_held = false;
     };
   } // namespace Fluid
 } // namespace Spheroid
