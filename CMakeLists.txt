@@ -26,6 +26,17 @@ file(GLOB_RECURSE SPHEROID_SOURCES CONFIGURE_DEPENDS
   ${CMAKE_SOURCE_DIR}/source/*.cc)
 add_library(spheroid_lib SHARED ${SPHEROID_SOURCES})
 target_include_directories(spheroid_lib PUBLIC ${CMAKE_SOURCE_DIR}/include)
+
+# The version and git commit, refreshed at every build (source/core/version.cc).
+set(SPHEROID_VERSION_INFO ${CMAKE_BINARY_DIR}/generated/spheroid_version_info.h)
+add_custom_target(spheroid_version_info
+  COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${CMAKE_SOURCE_DIR}
+    -DOUTPUT=${SPHEROID_VERSION_INFO} -DVERSION=${PROJECT_VERSION}
+    -P ${CMAKE_SOURCE_DIR}/cmake/write_version_info.cmake
+  BYPRODUCTS ${SPHEROID_VERSION_INFO}
+  COMMENT "Recording the version and git commit")
+add_dependencies(spheroid_lib spheroid_version_info)
+target_include_directories(spheroid_lib PRIVATE ${CMAKE_BINARY_DIR}/generated)
 set_target_properties(spheroid_lib PROPERTIES OUTPUT_NAME spheroid)
 deal_ii_setup_target(spheroid_lib)
 

@@ -2,34 +2,74 @@
 //
 //   spheroid FILE.prm              run the scene
 //   mpirun -np N spheroid FILE.prm the same on N ranks
-//   spheroid --help                usage
+//   spheroid --validate FILE.prm   check the scene without running it
 //   spheroid --print-parameters    every entry with default and documentation
+//   spheroid --version             version, git commit, deal.II version
+//   spheroid --help                usage and the statistics columns
 
 #include <deal.II/base/exceptions.h>
 #include <deal.II/base/mpi.h>
 #include <deal.II/base/parameter_handler.h>
 
 #include <spheroid/core/simulator.h>
+#include <spheroid/core/version.h>
+#include <spheroid/io/screen_log.h>
+#include <spheroid/io/statistics_columns.h>
 
+#include <ctime>
 #include <fstream>
 #include <iomanip>
 #include <iostream>
 #include <regex>
 #include <sstream>
 #include <string>
+#include <vector>
 
 namespace
 {
   const char usage[] =
-    "Usage: spheroid FILE.prm\n"
-    "       mpirun -np N spheroid FILE.prm\n"
-    "       spheroid --print-parameters\n"
-    "       spheroid --help\n"
+    "Usage: spheroid FILE.prm                  run the scene\n"
+    "       mpirun -np N spheroid FILE.prm     the same on N MPI ranks\n"
+    "       spheroid --validate FILE.prm       check the scene, do not run it\n"
+    "       spheroid --print-parameters        every entry, its default and\n"
+    "                                          documentation\n"
+    "       spheroid --version                 version, commit, deal.II\n"
+    "       spheroid --help                    this text\n"
     "\n"
     "Simulates the parallel-plate compression of a multicellular spheroid\n"
-    "(compress, hold, release) with a finite-strain viscoelastic solid\n"
-    "(Model = solid). Results go to <Output directory>/statistics.csv\n"
-    "(time, height, force, volume, ...) and solution.pvd for ParaView.\n";
+    "(compress at constant speed, hold, release) with one of two models:\n"
+    "  Model = solid  a finite-strain viscoelastic solid (neo-Hookean spring\n"
+    "                 and Maxwell branches) on a mesh of the sample\n"
+    "  Model = fluid  an Eulerian viscoelastic fluid with a free surface (a\n"
+    "                 level set on a fixed box around the sample)\n"
+    "in 2D, axisymmetric or 3D.  A .prm file holds only the entries it\n"
+    "changes; everything has a default.\n"
+    "\n"
+    "In <Output directory>: statistics.csv (one row per time step: time,\n"
+    "height, force, volume, ...), statistics.md (what each column means and\n"
+    "its unit), solution.pvd for ParaView, parameters.prm and\n"
+    "parameters.json (every parameter of the run), log.txt (the screen\n"
+    "output) and, with Checkpointing/Steps between checkpoints > 0, a\n"
+    "checkpoint that Resume computation = auto | true continues from.\n"
+    "\n"
+    "The columns of statistics.csv:\n";
+
+  /// The usage text with the documentation of every statistics column.
+  std::string
+  help_text()
+  {
+    std::ostringstream text;
+    text << usage;
+    for (const Spheroid::IO::ColumnDescription &column :
+         Spheroid::IO::statistics_columns())
+      text << "  " << std::left << std::setw(28) << column.name << "["
+           << column.unit << "] " << column.meaning << "\n";
+    return text.str();
+  }
+
+  /// Thrown after an error has been printed (and logged).
+  struct ReportedError
+  {};
 
   /// One line from a deal.II exception: only its own message, whitespace
   /// folded, without the file/line boilerplate.
@@ -51,32 +91,77 @@ namespace
     return text;
   }
 
+  void
+  report_error(const std::exception &error, const bool is_root)
+  {
+    if (is_root)
+      std::cerr << "spheroid: error: " << one_line(error) << std::endl;
+  }
+
+  void
+  print_summary(const Spheroid::RunSummary &summary,
+                const std::string          &directory)
+  {
+    const std::string &force_unit = summary.force_unit;
+    std::ostringstream end_of_hold_force;
+    end_of_hold_force << std::setprecision(4);
+    if (summary.hold_completed)
+      end_of_hold_force << 1e6 * summary.force_at_end_of_hold << force_unit;
+    else
+      end_of_hold_force << "(the run ends before the hold does)";
+    std::cout << std::setprecision(4) << "\nSummary: " << summary.n_steps
+              << " steps to t = " << summary.final_time << " s\n"
+              << "  peak force             " << 1e6 * summary.peak_force
+              << force_unit << "\n"
+              << "  force at end of hold   " << end_of_hold_force.str() << "\n"
+              << "  height at the end      " << 1e6 * summary.final_height
+              << " um\n";
+    std::cout << "Results: " << directory << "/statistics.csv and " << directory
+              << "/solution.pvd" << std::endl;
+  }
+
+  /// Runs the scene of @p prm (read from @p prm_file), or with
+  /// @p validate_only only checks it: the simulator's construction parses
+  /// and checks every entry.
   template <int dim>
   void
-  run(dealii::ParameterHandler &prm, const bool print)
+  run(dealii::ParameterHandler &prm,
+      const std::string        &prm_file,
+      const bool                validate_only,
+      const bool                is_root)
   {
-    Spheroid::Simulator<dim>   simulator(prm, MPI_COMM_WORLD);
-    const Spheroid::RunSummary summary = simulator.run();
-    if (print)
+    Spheroid::Simulator<dim> simulator(prm, MPI_COMM_WORLD);
+    if (validate_only)
       {
-        const std::string &force_unit = summary.force_unit;
-        std::ostringstream end_of_hold_force;
-        end_of_hold_force << std::setprecision(4);
-        if (summary.hold_completed)
-          end_of_hold_force << 1e6 * summary.force_at_end_of_hold << force_unit;
-        else
-          end_of_hold_force << "(the run ends before the hold does)";
-        std::cout << std::setprecision(4) << "\nSummary: " << summary.n_steps
-                  << " steps to t = " << summary.final_time << " s\n"
-                  << "  peak force             " << 1e6 * summary.peak_force
-                  << force_unit << "\n"
-                  << "  force at end of hold   " << end_of_hold_force.str()
-                  << "\n"
-                  << "  height at the end      " << 1e6 * summary.final_height
-                  << " um\n";
-        std::cout << "Results: " << prm.get("Output directory")
-                  << "/statistics.csv and " << prm.get("Output directory")
-                  << "/solution.pvd" << std::endl;
+        if (is_root)
+          std::cout << prm_file << ": valid (Model = " << prm.get("Model")
+                    << ", Dimension = " << dim << ")" << std::endl;
+        return;
+      }
+    const std::string       directory = prm.get("Output directory");
+    Spheroid::IO::ScreenLog log(directory + "/log.txt",
+                                MPI_COMM_WORLD,
+                                simulator.resumes());
+    if (is_root)
+      {
+        const std::time_t now = std::time(nullptr);
+        std::cout << Spheroid::version_line() << "\n"
+                  << prm_file << " on "
+                  << dealii::Utilities::MPI::n_mpi_processes(MPI_COMM_WORLD)
+                  << " MPI rank(s), started "
+                  << std::put_time(std::localtime(&now), "%F %T %Z")
+                  << std::endl;
+      }
+    try
+      {
+        const Spheroid::RunSummary summary = simulator.run();
+        if (is_root)
+          print_summary(summary, directory);
+      }
+    catch (const std::exception &error)
+      {
+        report_error(error, is_root);
+        throw ReportedError();
       }
   }
 } // namespace
@@ -92,17 +177,25 @@ main(int argc, char **argv)
   dealii::ParameterHandler prm;
   Spheroid::declare_all_parameters(prm);
 
-  if (argc != 2)
+  const std::vector<std::string> arguments(argv + 1, argv + argc);
+  const bool validate = (arguments.size() == 2 && arguments[0] == "--validate");
+  if (arguments.size() != 1 && !validate)
     {
       if (is_root)
         std::cerr << usage;
       return 2;
     }
-  const std::string argument = argv[1];
+  const std::string &argument = arguments[0];
   if (argument == "--help" || argument == "-h")
     {
       if (is_root)
-        std::cout << usage;
+        std::cout << help_text();
+      return 0;
+    }
+  if (argument == "--version")
+    {
+      if (is_root)
+        std::cout << Spheroid::version_line() << std::endl;
       return 0;
     }
   if (argument == "--print-parameters")
@@ -112,21 +205,25 @@ main(int argc, char **argv)
       return 0;
     }
 
+  const std::string prm_file = validate ? arguments[1] : argument;
   try
     {
-      AssertThrow(std::ifstream(argument).good(),
+      AssertThrow(std::ifstream(prm_file).good(),
                   dealii::ExcMessage("cannot open the parameter file '" +
-                                     argument + "'"));
-      prm.parse_input(argument);
+                                     prm_file + "'"));
+      prm.parse_input(prm_file);
       if (prm.get_integer("Dimension") == 2)
-        run<2>(prm, is_root);
+        run<2>(prm, prm_file, validate, is_root);
       else
-        run<3>(prm, is_root);
+        run<3>(prm, prm_file, validate, is_root);
+    }
+  catch (const ReportedError &)
+    {
+      return 1;
     }
   catch (const std::exception &error)
     {
-      if (is_root)
-        std::cerr << "spheroid: error: " << one_line(error) << std::endl;
+      report_error(error, is_root);
       return 1;
     }
   return 0;

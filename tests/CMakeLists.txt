@@ -14,6 +14,7 @@ add_subdirectory(unit)
 add_subdirectory(verification)
 
 find_program(NUMDIFF_EXECUTABLE NAMES numdiff REQUIRED)
+find_program(DEBIAN_PYTHON NAMES python3 PATHS /usr/bin NO_DEFAULT_PATH)
 
 file(GLOB _application_tests ${CMAKE_CURRENT_SOURCE_DIR}/application/*.prm)
 foreach(_prm ${_application_tests})
@@ -34,9 +35,29 @@ foreach(_prm ${_application_tests})
   endforeach()
 endforeach()
 
+# Checkpoints: a run killed part-way (SIGKILL) and resumed reproduces the
+# uninterrupted statistics, for each model on 1 and 2 ranks.
+foreach(_scene sphere_axisymmetric_sticking fluid_sphere_axisymmetric_refined)
+  foreach(_ranks 1 2)
+    set(_test checkpoint/${_scene}.mpirun=${_ranks})
+    add_test(NAME ${_test}
+      COMMAND ${DEBIAN_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/checkpoint/run_checkpoint_test.py
+        $<TARGET_FILE:spheroid> ${DEAL_II_MPIEXEC} ${_ranks}
+        ${CMAKE_CURRENT_SOURCE_DIR}/application/${_scene}.prm
+        ${CMAKE_CURRENT_BINARY_DIR}/checkpoint/${_scene}.mpirun=${_ranks})
+    set_tests_properties(${_test} PROPERTIES TIMEOUT 900 PROCESSORS ${_ranks})
+  endforeach()
+endforeach()
+
+# What a run says about itself: --version, --help, --validate, log.txt,
+# statistics.md, and parameters.prm reproducing the run.
+add_test(NAME provenance/disk_2d_quadrant
+  COMMAND ${DEBIAN_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/provenance/check_provenance.py
+    $<TARGET_FILE:spheroid> ${CMAKE_CURRENT_SOURCE_DIR}/application/disk_2d_quadrant.prm
+    ${CMAKE_CURRENT_BINARY_DIR}/provenance/disk_2d_quadrant)
+
 # The reports: each generator on a tiny scene (Debian's python3 with
 # python3-matplotlib, which scripts/setup.sh installs).
-find_program(DEBIAN_PYTHON NAMES python3 PATHS /usr/bin NO_DEFAULT_PATH)
 add_test(NAME report/compare
   COMMAND ${DEBIAN_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/report/check_compare_report.py
     $<TARGET_FILE:spheroid> ${PROJECT_SOURCE_DIR}/scripts/report-compare.py

@@ -1,5 +1,6 @@
 # Runs spheroid on PRM (on RANKS ranks) in WORKDIR and compares its
-# output/statistics.csv, without the wall_time column, with EXPECTED.
+# output/statistics.csv, without the wall_time column, with EXPECTED; checks
+# that the fields named in solution.pvd and the provenance files are there.
 file(REMOVE_RECURSE ${WORKDIR})
 file(MAKE_DIRECTORY ${WORKDIR})
 get_filename_component(_prm_dir ${PRM} DIRECTORY)
@@ -57,4 +58,33 @@ if(NOT _differs EQUAL 0)
   message(FATAL_ERROR
     "statistics differ from ${EXPECTED}:\n${_diff}\n"
     "New output: ${WORKDIR}/statistics.filtered.csv")
+endif()
+
+# The fields of every output time, and what the run says about itself.
+foreach(_file solution.pvd parameters.prm parameters.json statistics.md log.txt)
+  if(NOT EXISTS ${WORKDIR}/output/${_file})
+    message(FATAL_ERROR "the run wrote no output/${_file}")
+  endif()
+endforeach()
+file(STRINGS ${WORKDIR}/output/solution.pvd _records REGEX "<DataSet")
+list(LENGTH _records _n_records)
+if(_n_records LESS 2)
+  message(FATAL_ERROR "solution.pvd lists ${_n_records} outputs")
+endif()
+foreach(_record ${_records})
+  string(REGEX REPLACE ".*file=\"([^\"]*)\".*" "\\1" _pvtu "${_record}")
+  if(NOT EXISTS ${WORKDIR}/output/${_pvtu})
+    message(FATAL_ERROR "solution.pvd names ${_pvtu}, which is missing")
+  endif()
+  file(STRINGS ${WORKDIR}/output/${_pvtu} _pieces REGEX "<Piece")
+  foreach(_piece ${_pieces})
+    string(REGEX REPLACE ".*Source=\"([^\"]*)\".*" "\\1" _vtu "${_piece}")
+    if(NOT EXISTS ${WORKDIR}/output/${_vtu})
+      message(FATAL_ERROR "${_pvtu} names ${_vtu}, which is missing")
+    endif()
+  endforeach()
+endforeach()
+file(STRINGS ${WORKDIR}/output/log.txt _first LIMIT_COUNT 1)
+if(NOT _first MATCHES "^spheroid [0-9]")
+  message(FATAL_ERROR "log.txt does not start with the version line: ${_first}")
 endif()

@@ -22,6 +22,22 @@ namespace Spheroid
                       DirectoryName(),
                       "Where statistics.csv and the fields go; created if "
                       "missing.");
+    prm.declare_entry(
+      "Resume computation",
+      "auto",
+      Selection("auto|true|false"),
+      "false: start afresh (a checkpoint in the Output directory is "
+      "discarded); true: continue from the checkpoint in the Output "
+      "directory (an error if there is none); auto: continue from it if "
+      "there is one, else start afresh.");
+    prm.enter_subsection("Checkpointing");
+    prm.declare_entry("Steps between checkpoints",
+                      "0",
+                      Integer(0),
+                      "0: write no checkpoint; N: write one to <Output "
+                      "directory>/checkpoint every N accepted time steps "
+                      "and at the end.");
+    prm.leave_subsection();
     prm.enter_subsection("Time stepping");
     prm.declare_entry("Time step",
                       "0.5",
@@ -44,6 +60,10 @@ namespace Spheroid
     model            = prm.get("Model");
     dimension        = prm.get_integer("Dimension");
     output_directory = prm.get("Output directory");
+    resume           = prm.get("Resume computation");
+    prm.enter_subsection("Checkpointing");
+    steps_between_checkpoints = prm.get_integer("Steps between checkpoints");
+    prm.leave_subsection();
     prm.enter_subsection("Time stepping");
     time_step     = prm.get_double("Time step");
     max_cut_backs = prm.get_integer("Maximum cut-backs");

@@ -67,6 +67,7 @@ namespace Spheroid
     : mpi_communicator(mpi_communicator)
     , pcout(std::cout, Utilities::MPI::this_mpi_process(mpi_communicator) == 0)
     , triangulation(mpi_communicator, Triangulation<dim>::maximum_smoothing)
+    , checkpoint(prm.get("Output directory"), mpi_communicator)
   {
     run_parameters.parse_parameters(prm);
     material.parse_parameters(prm);
@@ -78,6 +79,28 @@ namespace Spheroid
     check_consistency();
 
     prepare_output_directory(run_parameters.output_directory, mpi_communicator);
+    {
+      std::ostringstream prm_text, json_text;
+      prm.print_parameters(prm_text, ParameterHandler::PRM);
+      prm.print_parameters(json_text, ParameterHandler::JSON);
+      parameters_prm   = prm_text.str();
+      parameters_json  = json_text.str();
+      parameter_values = flattened_parameters(prm);
+    }
+    if (run_parameters.resume != "false")
+      {
+        const std::optional<std::string> found = checkpoint.find();
+        AssertThrow(found || run_parameters.resume == "auto",
+                    ExcMessage("Resume computation = true, but there is no "
+                               "checkpoint in " +
+                               run_parameters.output_directory +
+                               "; set it to auto or false to start afresh."));
+        if (found)
+          {
+            checkpoint_contents = checkpoint.read(*found);
+            check_resumable(checkpoint_contents->parameters, parameter_values);
+          }
+      }
     statistics = std::make_unique<IO::StatisticsTable>(
       run_parameters.output_directory + "/statistics.csv", mpi_communicator);
 
@@ -186,7 +209,8 @@ namespace Spheroid
                           status.n_nonlinear_iterations);
     statistics->add_value("linear_iterations", status.n_linear_iterations);
     statistics->add_value("cells", triangulation.n_global_active_cells());
-    statistics->add_value("wall_time", wall_clock.wall_time());
+    statistics->add_value("wall_time",
+                          earlier_wall_time + wall_clock.wall_time());
     statistics->finish_row();
 
     const double force       = statistics->last_value("force");
@@ -259,28 +283,114 @@ namespace Spheroid
 
 
   template <int dim>
+  void
+  Simulator<dim>::resume()
+  {
+    TimerOutput::Scope scope(*timer, "setup");
+    // The saved mesh is loaded into its coarse mesh (with the manifolds).
+    if (run_parameters.model == "fluid")
+      geometry.create_box_mesh(triangulation, false);
+    else
+      geometry.create_sample_mesh(triangulation, false);
+    triangulation.load(checkpoint_contents->mesh_file);
+    model->resume(checkpoint_contents->rank_state);
+
+    state = checkpoint_contents->run_state;
+    statistics->restore(state.statistics_columns, state.statistics_rows);
+    field_output.restore(state.field_records, state.last_field_output_time);
+    summary.peak_force           = state.peak_force;
+    summary.force_at_end_of_hold = state.force_at_end_of_hold;
+    summary.hold_completed       = state.hold_completed;
+    summary.final_height         = state.final_height;
+    summary.final_time           = state.time;
+    earlier_wall_time            = state.wall_time;
+    checkpoint_contents.reset();
+    pcout << "Resumed from the checkpoint of step " << state.step
+          << " at t = " << state.time << " s" << std::endl;
+  }
+
+
+
+  template <int dim>
+  void
+  Simulator<dim>::write_checkpoint()
+  {
+    TimerOutput::Scope scope(*timer, "checkpoint");
+    const std::string  mesh_file = checkpoint.begin_writing();
+    model->attach_checkpoint_data();
+    triangulation.save(mesh_file);
+    const std::string rank_state = model->detach_checkpoint_data();
+
+    state.wall_time              = earlier_wall_time + wall_clock.wall_time();
+    state.peak_force             = summary.peak_force;
+    state.force_at_end_of_hold   = summary.force_at_end_of_hold;
+    state.hold_completed         = summary.hold_completed;
+    state.final_height           = summary.final_height;
+    state.statistics_columns     = statistics->column_names();
+    state.statistics_rows        = statistics->finished_rows();
+    state.field_records          = field_output.written();
+    state.last_field_output_time = field_output.last_time();
+    checkpoint.finish_writing(state, parameter_values, rank_state);
+  }
+
+
+
+  template <int dim>
+  void
+  Simulator<dim>::write_parameters() const
+  {
+    if (Utilities::MPI::this_mpi_process(mpi_communicator) != 0)
+      return;
+    for (const auto &[name, text] :
+         {std::make_pair("parameters.prm", &parameters_prm),
+          std::make_pair("parameters.json", &parameters_json)})
+      {
+        std::ofstream out(run_parameters.output_directory + "/" + name);
+        out << *text;
+        AssertThrow(out,
+                    ExcMessage("Cannot write " +
+                               run_parameters.output_directory + "/" + name +
+                               "."));
+      }
+  }
+
+
+
+  template <int dim>
   RunSummary
   Simulator<dim>::run_protocol()
   {
-    setup();
-
-    double       t    = 0;
-    unsigned int step = 0;
-    StepStatus   initial;
-    initial.converged = true;
-    initial.summary   = "initial state";
-    record_statistics(t, 0, initial);
-    print_step_line(step, t, 0, initial);
-    model->write_fields(t);
-
     const double dt_max = run_parameters.time_step;
     const double dt_min = dt_max / std::pow(2., run_parameters.max_cut_backs);
-    double       dt_allowed              = dt_max;
-    const std::vector<double> boundaries = schedule.phase_boundaries();
-
-    while (t < schedule.end_time * (1 - 1e-12))
+    if (checkpoint_contents)
       {
-        const double t_new = schedule.next_step_end(t, dt_allowed);
+        resume();
+        state.allowed_time_step = std::min(state.allowed_time_step, dt_max);
+      }
+    else
+      {
+        // The outputs of an earlier run in the directory are replaced.
+        checkpoint.remove_all();
+        setup();
+        state                   = RunState();
+        state.allowed_time_step = dt_max;
+        StepStatus initial;
+        initial.converged = true;
+        initial.summary   = "initial state";
+        record_statistics(state.time, 0, initial);
+        print_step_line(state.step, state.time, 0, initial);
+        model->write_fields(state.time);
+      }
+    write_parameters();
+
+    const std::vector<double> boundaries = schedule.phase_boundaries();
+    const unsigned int        checkpoint_interval =
+      run_parameters.steps_between_checkpoints;
+
+    while (state.time < schedule.end_time * (1 - 1e-12))
+      {
+        const double t     = state.time;
+        const double t_new = schedule.next_step_end(t, state.allowed_time_step);
         StepStatus   status;
         try
           {
@@ -309,33 +419,37 @@ namespace Spheroid
                           " s are valid. Try a smaller Time stepping/Time "
                           "step, a finer mesh or a smaller Contact/Penalty "
                           "factor."));
-            dt_allowed = 0.5 * (t_new - t);
+            state.allowed_time_step = 0.5 * (t_new - t);
             continue;
           }
 
         model->accept_time_step();
         const double dt = t_new - t;
-        t               = t_new;
-        ++step;
+        state.time      = t_new;
+        ++state.step;
         {
           TimerOutput::Scope scope(*timer, "postprocess");
-          record_statistics(t, dt, status);
+          record_statistics(state.time, dt, status);
         }
-        print_step_line(step, t, dt, status);
+        print_step_line(state.step, state.time, dt, status);
 
-        bool at_boundary = (t >= schedule.end_time * (1 - 1e-12));
+        const bool at_end = (state.time >= schedule.end_time * (1 - 1e-12));
+        bool       at_boundary = at_end;
         for (const double b : boundaries)
-          at_boundary |= std::abs(t - b) < 1e-9 * schedule.end_time;
-        if (field_output.due(t, at_boundary))
+          at_boundary |= std::abs(state.time - b) < 1e-9 * schedule.end_time;
+        if (field_output.due(state.time, at_boundary))
           {
             TimerOutput::Scope scope(*timer, "output");
-            model->write_fields(t);
+            model->write_fields(state.time);
           }
         // Grow a cut step back towards the largest one.
-        dt_allowed = std::min(dt_max, 2 * dt_allowed);
+        state.allowed_time_step = std::min(dt_max, 2 * state.allowed_time_step);
+        if (checkpoint_interval > 0 &&
+            (state.step % checkpoint_interval == 0 || at_end))
+          write_checkpoint();
       }
 
-    summary.n_steps    = step;
+    summary.n_steps    = state.step;
     summary.force_unit = geometry.force_is_per_unit_depth() ? " uN/m" : " uN";
     timer->print_summary();
     return summary;

@@ -4,7 +4,6 @@
 
 #include <deal.II/base/function.h>
 #include <deal.II/base/utilities.h>
-#include <deal.II/dofs/dof_renumbering.h>
 #include <deal.II/dofs/dof_tools.h>
 #include <deal.II/fe/fe_dgp.h>
 #include <deal.II/fe/fe_q.h>
@@ -13,6 +12,7 @@
 #include <deal.II/numerics/data_out.h>
 #include <deal.II/numerics/vector_tools.h>
 
+#include <spheroid/core/dof_numbering.h>
 #include <spheroid/fluid/fluid_model.h>
 #include <spheroid/io/cell_table.h>
 
@@ -301,22 +301,22 @@ namespace Spheroid
           // the two blocks.
           std::vector<unsigned int> block_of_component(dim + 1, 0);
           block_of_component[dim] = 1;
-          DoFRenumbering::component_wise(flow_dof_handler, block_of_component);
-          const std::vector<types::global_dof_index> block_sizes =
-            DoFTools::count_dofs_per_fe_block(flow_dof_handler,
-                                              block_of_component);
+          renumber_by_block_within_each_rank(flow_dof_handler,
+                                             block_of_component);
           const IndexSet owned = flow_dof_handler.locally_owned_dofs();
-          const types::global_dof_index  n_u = block_sizes[0];
-          std::vector<std::vector<bool>> constant_modes;
-          ComponentMask                  velocity(dim + 1, true);
+          ComponentMask  velocity(dim + 1, true);
           velocity.set(dim, false);
+          const types::global_dof_index n_owned_velocity =
+            DoFTools::extract_dofs(flow_dof_handler, velocity).n_elements();
+          const BlockNumbering           blocks(owned,
+                                      {n_owned_velocity,
+                                                 owned.n_elements() - n_owned_velocity},
+                                      comm);
+          std::vector<std::vector<bool>> constant_modes;
           DoFTools::extract_constant_modes(flow_dof_handler,
                                            velocity,
                                            constant_modes);
-          iterative_flow_solver.reinit(owned.get_view(0, n_u),
-                                       owned.get_view(n_u, owned.size()),
-                                       constant_modes,
-                                       comm);
+          iterative_flow_solver.reinit(blocks, constant_modes, comm);
         }
       flow_owned = flow_dof_handler.locally_owned_dofs();
       DoFTools::extract_locally_relevant_dofs(flow_dof_handler, flow_relevant);

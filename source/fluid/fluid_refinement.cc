@@ -120,15 +120,8 @@ namespace Spheroid
       // with inertia, its old velocity) go over to the new mesh.  Q1 and Q2
       // interpolation to children, restriction to parents: the tensors at
       // new nodes are means of positive definite ones, so they stay so.
-      std::vector<Vector *> scalars = {&fields.level_set,
-                                       &fields.maxwell_hoop,
-                                       &fields.total_hoop};
-      for (unsigned int c = 0; c < n_tensor_components; ++c)
-        {
-          scalars.push_back(&fields.maxwell[c]);
-          scalars.push_back(&fields.total[c]);
-        }
-      std::vector<Vector *> flows = {&flow_solution, &old_flow_solution};
+      const std::vector<Vector *> scalars = scalar_field_vectors(fields);
+      std::vector<Vector *>       flows = {&flow_solution, &old_flow_solution};
 
       parallel::distributed::SolutionTransfer<dim, Vector> scalar_transfer(
         scalar_dof_handler),
@@ -167,6 +160,23 @@ namespace Spheroid
           flow_constraints.distribute(flow_values[k]);
           *flows[k] = flow_values[k];
         }
+    }
+
+
+
+    template <int dim>
+    std::vector<typename FluidModel<dim>::Vector *>
+    FluidModel<dim>::scalar_field_vectors(ScalarFields &f) const
+    {
+      std::vector<Vector *> scalars = {&f.level_set,
+                                       &f.maxwell_hoop,
+                                       &f.total_hoop};
+      for (unsigned int c = 0; c < n_tensor_components; ++c)
+        {
+          scalars.push_back(&f.maxwell[c]);
+          scalars.push_back(&f.total[c]);
+        }
+      return scalars;
     }
 
 

@@ -18,6 +18,10 @@ namespace Spheroid
 
     namespace
     {
+      /// The blocks of the system (see StokesSolver::reinit()).
+      constexpr unsigned int velocity_block_index = 0;
+      constexpr unsigned int pressure_block_index = 1;
+
       /// The scaled system and the scaled preconditioner as the two
       /// operators the Krylov method asks for.
       struct ScaledSystem
@@ -63,16 +67,15 @@ namespace Spheroid
         std::vector<double>                  values;
       };
 
-      /// Reads the row of local index @p local_row of the full system
-      /// (numbered velocity first, @p n_u velocity DoFs) split into its
-      /// velocity and its pressure columns, in block numbering (pressure
-      /// index = full index - n_u); returns the row's full index.
-      types::global_dof_index
-      read_split_row(const Epetra_CrsMatrix       &matrix,
-                     const int                     local_row,
-                     const types::global_dof_index n_u,
-                     MatrixRow                    &velocity_part,
-                     MatrixRow                    &pressure_part)
+      /// Reads the row of local index @p local_row of the full system split
+      /// into its velocity and its pressure columns, in block numbering;
+      /// returns the row's block.
+      unsigned int
+      read_split_row(const Epetra_CrsMatrix &matrix,
+                     const int               local_row,
+                     const BlockNumbering   &blocks,
+                     MatrixRow              &velocity_part,
+                     MatrixRow              &pressure_part)
       {
         int     n_entries;
         double *values;
@@ -80,8 +83,7 @@ namespace Spheroid
         matrix.ExtractMyRowView(local_row, n_entries, values, local_columns);
         const types::global_dof_index row =
           TrilinosWrappers::global_index(matrix.RowMap(), local_row);
-        velocity_part.index = pressure_part.index =
-          (row < n_u ? row : row - n_u);
+        velocity_part.index = pressure_part.index = blocks.index_in_block(row);
         for (MatrixRow *part : {&velocity_part, &pressure_part})
           {
             part->columns.clear();
@@ -91,11 +93,13 @@ namespace Spheroid
           {
             const types::global_dof_index column =
               TrilinosWrappers::global_index(matrix.ColMap(), local_columns[k]);
-            MatrixRow &part = (column < n_u ? velocity_part : pressure_part);
-            part.columns.push_back(column < n_u ? column : column - n_u);
+            MatrixRow &part =
+              (blocks.block_of(column) == velocity_block_index ? velocity_part :
+                                                                 pressure_part);
+            part.columns.push_back(blocks.index_in_block(column));
             part.values.push_back(values[k]);
           }
-        return row;
+        return blocks.block_of(row);
       }
 
       /// Reads the row of local index @p local_row of the velocity block
@@ -152,13 +156,14 @@ namespace Spheroid
 
 
     void
-    StokesSolver::reinit(const IndexSet                       &velocity,
-                         const IndexSet                       &pressure,
+    StokesSolver::reinit(const BlockNumbering                 &numbering,
                          const std::vector<std::vector<bool>> &modes,
                          const MPI_Comm                        communicator)
     {
-      velocity_owned = velocity;
-      pressure_owned = pressure;
+      AssertDimension(numbering.n_blocks(), 2);
+      blocks         = numbering;
+      velocity_owned = blocks.locally_owned_in_block(velocity_block_index);
+      pressure_owned = blocks.locally_owned_in_block(pressure_block_index);
       constant_modes = modes;
       comm           = communicator;
       reset();
@@ -178,9 +183,6 @@ namespace Spheroid
     void
     StokesSolver::make_block_patterns(const Matrix &matrix)
     {
-      // The full system is numbered velocity first: block index = full
-      // index for the velocity, full index - n_u for the pressure.
-      const types::global_dof_index     n_u      = velocity_owned.size();
       const Epetra_CrsMatrix           &epetra   = matrix.trilinos_matrix();
       const Epetra_Map                 &full_map = epetra.RowMap();
       TrilinosWrappers::SparsityPattern velocity_pattern(velocity_owned,
@@ -200,7 +202,8 @@ namespace Spheroid
       };
       MatrixRow velocity_part, pressure_part;
       for (int r = 0; r < epetra.NumMyRows(); ++r)
-        if (read_split_row(epetra, r, n_u, velocity_part, pressure_part) < n_u)
+        if (read_split_row(epetra, r, blocks, velocity_part, pressure_part) ==
+            velocity_block_index)
           {
             add(velocity_pattern, velocity_part);
             add(gradient_pattern, pressure_part);
@@ -218,9 +221,11 @@ namespace Spheroid
       velocity_in_full.clear();
       pressure_in_full.clear();
       for (const types::global_dof_index i : velocity_owned)
-        velocity_in_full.push_back(full_map.LID(static_cast<int>(i)));
+        velocity_in_full.push_back(full_map.LID(
+          static_cast<int>(blocks.global_index(velocity_block_index, i))));
       for (const types::global_dof_index i : pressure_owned)
-        pressure_in_full.push_back(full_map.LID(static_cast<int>(i + n_u)));
+        pressure_in_full.push_back(full_map.LID(
+          static_cast<int>(blocks.global_index(pressure_block_index, i))));
 
       inverse_velocity_diagonal.reinit(velocity_owned, comm);
       velocity_tmp.reinit(velocity_owned, comm);
@@ -307,11 +312,10 @@ namespace Spheroid
     void
     StokesSolver::copy_blocks(const Matrix &matrix)
     {
-      const types::global_dof_index n_u    = velocity_owned.size();
-      const Epetra_CrsMatrix       &epetra = matrix.trilinos_matrix();
-      velocity_block                       = 0;
-      gradient_block                       = 0;
-      divergence_block                     = 0;
+      const Epetra_CrsMatrix &epetra = matrix.trilinos_matrix();
+      velocity_block                 = 0;
+      gradient_block                 = 0;
+      divergence_block               = 0;
       const auto set = [](Matrix &block, const MatrixRow &part) {
         block.set(part.index,
                   part.columns.size(),
@@ -321,7 +325,8 @@ namespace Spheroid
       double    largest_pressure_entry = 0;
       MatrixRow velocity_part, pressure_part;
       for (int r = 0; r < epetra.NumMyRows(); ++r)
-        if (read_split_row(epetra, r, n_u, velocity_part, pressure_part) < n_u)
+        if (read_split_row(epetra, r, blocks, velocity_part, pressure_part) ==
+            velocity_block_index)
           {
             set(velocity_block, velocity_part);
             set(gradient_block, pressure_part);

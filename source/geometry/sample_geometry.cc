@@ -304,7 +304,8 @@ namespace Spheroid
     template <int dim>
     void
     SampleGeometry<dim>::create_sample_mesh(
-      parallel::distributed::Triangulation<dim> &tria) const
+      parallel::distributed::Triangulation<dim> &tria,
+      const bool                                 refine) const
     {
       Triangulation<dim> coarse;
       create_coarse_mesh(coarse);
@@ -354,6 +355,8 @@ namespace Spheroid
           tria.set_manifold(interior_manifold, interior);
         }
 
+      if (!refine)
+        return;
       tria.refine_global(global_refinement);
 
       // Refine the region around the points where the plates first touch
@@ -379,7 +382,8 @@ namespace Spheroid
     template <int dim>
     void
     SampleGeometry<dim>::create_box_mesh(
-      parallel::distributed::Triangulation<dim> &tria) const
+      parallel::distributed::Triangulation<dim> &tria,
+      const bool                                 refine) const
     {
       const double              cell = 0.25 * radius;
       Point<dim>                lower, upper;
@@ -402,7 +406,8 @@ namespace Spheroid
                                                 upper);
       set_boundary_ids(coarse);
       tria.copy_triangulation(coarse);
-      tria.refine_global(global_refinement);
+      if (refine)
+        tria.refine_global(global_refinement);
     }
 
 

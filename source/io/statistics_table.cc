@@ -1,11 +1,13 @@
 #include <deal.II/base/exceptions.h>
 #include <deal.II/base/utilities.h>
 
+#include <spheroid/io/statistics_columns.h>
 #include <spheroid/io/statistics_table.h>
 
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <filesystem>
 #include <fstream>
 #include <iomanip>
 #include <limits>
@@ -44,10 +46,13 @@ namespace Spheroid
                     dealii::ExcMessage("The statistics column '" + column +
                                        "' is not a finite number; the row is "
                                        "not written."));
+      const unsigned int n_known_columns = columns.size();
       for (const auto &entry : current_row)
         if (std::find(columns.begin(), columns.end(), entry.first) ==
             columns.end())
           columns.push_back(entry.first);
+      if (columns.size() != n_known_columns)
+        write_documentation();
 
       std::vector<double> row(columns.size(),
                               std::numeric_limits<double>::quiet_NaN());
@@ -57,6 +62,40 @@ namespace Spheroid
       rows.push_back(row);
       current_row.clear();
       write();
+    }
+
+
+
+    void
+    StatisticsTable::restore(const std::vector<std::string>         &names,
+                             const std::vector<std::vector<double>> &values)
+    {
+      columns = names;
+      rows    = values;
+      current_row.clear();
+      write_documentation();
+      write();
+    }
+
+
+
+    void
+    StatisticsTable::write_documentation() const
+    {
+      if (dealii::Utilities::MPI::this_mpi_process(mpi_communicator) != 0)
+        return;
+      const std::string name =
+        std::filesystem::path(filename).replace_extension(".md").string();
+      const std::string temporary = name + ".tmp";
+      {
+        std::ofstream out(temporary);
+        AssertThrow(out,
+                    dealii::ExcMessage("Cannot write the file " + temporary +
+                                       "."));
+        out << output_documentation(columns);
+      }
+      AssertThrow(std::rename(temporary.c_str(), name.c_str()) == 0,
+                  dealii::ExcMessage("Cannot write the file " + name + "."));
     }
 
 

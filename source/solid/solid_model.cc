@@ -1,7 +1,6 @@
 // Set-up, Newton iteration, statistics and output of the solid model.
 
 #include <deal.II/base/utilities.h>
-#include <deal.II/dofs/dof_renumbering.h>
 #include <deal.II/dofs/dof_tools.h>
 #include <deal.II/fe/fe_q.h>
 #include <deal.II/fe/mapping_q.h>
@@ -12,6 +11,7 @@
 #include <deal.II/numerics/data_out.h>
 #include <deal.II/numerics/data_postprocessor.h>
 
+#include <spheroid/core/dof_numbering.h>
 #include <spheroid/io/cell_table.h>
 #include <spheroid/solid/solid_model.h>
 
@@ -132,13 +132,24 @@ namespace Spheroid
     void
     SolidModel<dim>::setup()
     {
+      setup_system();
+      assemble(false);
+      initial_volume = measures.volume;
+    }
+
+
+
+    template <int dim>
+    void
+    SolidModel<dim>::setup_system()
+    {
       const MPI_Comm comm = context.mpi_communicator;
       mapping.initialize(MappingQ<dim>(parameters.displacement_degree),
                          context.triangulation);
       dof_handler.distribute_dofs(fe);
       // Displacements before pressures on each rank: the component blocks
       // stay visible in the matrix.
-      DoFRenumbering::component_wise(dof_handler);
+      renumber_by_block_within_each_rank(dof_handler);
       locally_owned_dofs = dof_handler.locally_owned_dofs();
       DoFTools::extract_locally_relevant_dofs(dof_handler,
                                               locally_relevant_dofs);
@@ -194,8 +205,6 @@ namespace Spheroid
 
       plates = context.geometry.plates(0, true);
       law.set_time_step(context.run.time_step);
-      assemble(false);
-      initial_volume = measures.volume;
 
       const types::global_dof_index n_pressure_dofs =
         Utilities::MPI::sum(pressure_dofs.n_elements(), comm);

@@ -1,5 +1,5 @@
 # Shared base of the application tests: a short compress/hold/release
-# protocol on coarse meshes, statistics only.
+# protocol on coarse meshes, with the fields (at 0, 6, 8 and 12 s).
 set Output directory = output
 subsection Loading
   set Plate speed      = 3e-6
@@ -9,5 +9,5 @@ subsection Loading
   set End time         = 12
 end
 subsection Output
-  set Write fields = false
+  set Write fields = true
 end

@@ -55,7 +55,7 @@ namespace
         set End time = 3
       end
       subsection Output
-        set Write fields = false
+        set Write fields = true
       end
     )";
 
@@ -83,7 +83,7 @@ namespace
         set Time step = 1
       end
       subsection Output
-        set Write fields = false
+        set Write fields = true
       end
     )";
 

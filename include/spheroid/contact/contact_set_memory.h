@@ -44,6 +44,19 @@ namespace Spheroid
       void
       clear();
 
+      /// The stored points, and whether each was pushed (for checkpoints:
+      /// remember() them again to restore the memory).
+      const std::vector<dealii::Point<dim>> &
+      stored_points() const
+      {
+        return points;
+      }
+      const std::vector<bool> &
+      stored_pushed() const
+      {
+        return pushed;
+      }
+
     private:
       using Tree = decltype(dealii::pack_rtree_of_indices(
         std::declval<const std::vector<dealii::Point<dim>> &>()));

@@ -56,6 +56,25 @@ namespace Spheroid
     /// Writes the fields of the current state at time @p t.
     virtual void
     write_fields(const double t) = 0;
+
+    /// Checkpoints (core/checkpoint.h) take three calls around the
+    /// triangulation's save(): attach_checkpoint_data() attaches the
+    /// accepted state that lives on the mesh (DoF vectors, history at the
+    /// quadrature points) to the triangulation; after the save,
+    /// detach_checkpoint_data() lets go of it and returns the rest of this
+    /// rank's state as bytes.
+    virtual void
+    attach_checkpoint_data() = 0;
+
+    virtual std::string
+    detach_checkpoint_data() = 0;
+
+    /// Instead of setup(), after the simulator has loaded the mesh of a
+    /// checkpoint: sets up on it and restores the accepted state from the
+    /// data attached to the mesh and from @p rank_state (what
+    /// detach_checkpoint_data() returned on this rank).
+    virtual void
+    resume(const std::string &rank_state) = 0;
   };
 } // namespace Spheroid
 

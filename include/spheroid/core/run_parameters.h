@@ -7,8 +7,8 @@
 
 namespace Spheroid
 {
-  /// The top-level entries and the time-step control (subsection
-  /// "Time stepping").
+  /// The top-level entries, the time-step control (subsection "Time
+  /// stepping") and the checkpoints (subsection "Checkpointing").
   struct RunParameters
   {
     static void
@@ -21,6 +21,9 @@ namespace Spheroid
     std::string  output_directory = "output";
     double       time_step        = 0.5;
     unsigned int max_cut_backs    = 10;
+    /// Resume computation: "auto", "true" or "false".
+    std::string  resume                    = "auto";
+    unsigned int steps_between_checkpoints = 0;
   };
 
   /// Declares every entry the program knows, for all models.

@@ -7,6 +7,7 @@
 #include <deal.II/distributed/tria.h>
 
 #include <spheroid/contact/plate_contact.h>
+#include <spheroid/core/checkpoint.h>
 #include <spheroid/core/material_parameters.h>
 #include <spheroid/core/physics_model.h>
 #include <spheroid/core/run_parameters.h>
@@ -17,7 +18,9 @@
 #include <spheroid/loading/loading_schedule.h>
 #include <string>
 
+#include <map>
 #include <memory>
+#include <optional>
 
 namespace Spheroid
 {
@@ -36,8 +39,8 @@ namespace Spheroid
 
   /**
    * Owns a run: parameters, mesh, time loop with step cut-back, statistics,
-   * field output and timer; the physics sits behind PhysicsModel, chosen by
-   * the entry "Model".
+   * field output, checkpoints and timer; the physics sits behind
+   * PhysicsModel, chosen by the entry "Model".
    */
   template <int dim>
   class Simulator
@@ -57,6 +60,13 @@ namespace Spheroid
     void
     setup();
 
+    /// Whether run() continues from a checkpoint (Resume computation).
+    bool
+    resumes() const
+    {
+      return checkpoint_contents.has_value();
+    }
+
     /// The model, for verification that drives it directly after setup().
     PhysicsModel<dim> &
     physics_model()
@@ -71,6 +81,15 @@ namespace Spheroid
     check_consistency() const;
     void
     record_statistics(const double t, const double dt, const StepStatus &);
+    /// Creates the mesh of the checkpoint and the model's state on it.
+    void
+    resume();
+    /// Writes a checkpoint of the accepted state (state.time).
+    void
+    write_checkpoint();
+    /// parameters.prm and parameters.json in the Output directory.
+    void
+    write_parameters() const;
     void
     print_step_line(const unsigned int step,
                     const double       t,
@@ -96,6 +115,18 @@ namespace Spheroid
     std::unique_ptr<PhysicsModel<dim>>                model;
     std::unique_ptr<IO::StatisticsTable>              statistics;
     RunSummary                                        summary;
+
+    /// The run's parameters as parameters.prm and parameters.json hold
+    /// them, and entry by entry (what a checkpoint records).
+    std::string                        parameters_prm, parameters_json;
+    std::map<std::string, std::string> parameter_values;
+    Checkpoint                         checkpoint;
+    /// The checkpoint to continue from, read at construction.
+    std::optional<Checkpoint::Contents> checkpoint_contents;
+    /// Where the time loop is.
+    RunState state;
+    /// Wall time of the runs that this one continues [s].
+    double earlier_wall_time = 0;
   };
 } // namespace Spheroid
 

@@ -4,6 +4,7 @@
 #include <deal.II/base/function.h>
 #include <deal.II/base/parameter_handler.h>
 #include <deal.II/base/quadrature_lib.h>
+#include <deal.II/distributed/solution_transfer.h>
 #include <deal.II/dofs/dof_handler.h>
 #include <deal.II/fe/fe_q.h>
 #include <deal.II/fe/fe_system.h>
@@ -23,6 +24,7 @@
 #include <spheroid/fluid/stokes_solver.h>
 
 #include <array>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -128,6 +130,12 @@ namespace Spheroid
       add_statistics(IO::StatisticsTable &statistics) override;
       void
       write_fields(const double t) override;
+      void
+      attach_checkpoint_data() override;
+      std::string
+      detach_checkpoint_data() override;
+      void
+      resume(const std::string &rank_state) override;
 
       /// For verification of the level set alone (after setup()): moves
       /// the sample over a step of length @p dt with the velocity field
@@ -176,6 +184,9 @@ namespace Spheroid
       };
 
       // Set-up and the step (fluid_model.cc)
+      /// The scalar fields in a fixed order (for transfers between meshes).
+      std::vector<Vector *>
+      scalar_field_vectors(ScalarFields &f) const;
       void
       setup_flow();
       void
@@ -374,6 +385,11 @@ namespace Spheroid
       /// Whether the last step's first contact iterate had the final set
       /// (then this step's first solve is likely its only one).
       bool first_set_held = false;
+
+      /// The transfers of a checkpoint being written (fluid_checkpoint.cc).
+      std::unique_ptr<
+        dealii::parallel::distributed::SolutionTransfer<dim, Vector>>
+        scalar_checkpoint_transfer, flow_checkpoint_transfer;
     };
   } // namespace Fluid
 } // namespace Spheroid

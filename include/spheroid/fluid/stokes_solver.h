@@ -7,6 +7,8 @@
 #include <deal.II/lac/trilinos_sparse_matrix.h>
 #include <deal.II/lac/trilinos_vector.h>
 
+#include <spheroid/core/dof_numbering.h>
+
 #include <memory>
 #include <vector>
 
@@ -62,15 +64,12 @@ namespace Spheroid
       /// scaled right-hand side; @p max_iterations: FGMRES iterations.
       StokesSolver(const double tolerance, const unsigned int max_iterations);
 
-      /// Binds the solver to the block structure of a system numbered
-      /// velocity first: @p velocity_owned and @p pressure_owned are the
-      /// locally owned DoFs of each block, in block numbering (pressure
-      /// index = full index - number of velocity DoFs), @p constant_modes
-      /// those of the velocity (DoFTools::extract_constant_modes) for its
-      /// multigrid.
+      /// Binds the solver to the block structure of the system: @p blocks
+      /// has two, the velocity (block 0) and the pressure (block 1);
+      /// @p constant_modes are those of the velocity
+      /// (DoFTools::extract_constant_modes) for its multigrid.
       void
-      reinit(const dealii::IndexSet               &velocity_owned,
-             const dealii::IndexSet               &pressure_owned,
+      reinit(const BlockNumbering                 &blocks,
              const std::vector<std::vector<bool>> &constant_modes,
              const MPI_Comm                        comm);
 
@@ -128,6 +127,8 @@ namespace Spheroid
       double       tolerance;
       unsigned int max_iterations;
 
+      BlockNumbering blocks;
+      /// The locally owned DoFs of each block, in block numbering.
       dealii::IndexSet               velocity_owned, pressure_owned;
       std::vector<std::vector<bool>> constant_modes;
       MPI_Comm                       comm;

@@ -61,19 +61,21 @@ namespace Spheroid
       parse_parameters(dealii::ParameterHandler &prm);
 
       /// Mesh of the sample (full, or the octant/quadrant x_d >= 0), with
-      /// manifolds attached and refined as the parameters say.
+      /// manifolds attached and refined as the parameters say; with
+      /// @p refine = false only the coarse mesh (to load a saved one into).
       void
       create_sample_mesh(
-        dealii::parallel::distributed::Triangulation<dim> &tria) const;
+        dealii::parallel::distributed::Triangulation<dim> &tria,
+        const bool                                         refine = true) const;
 
       /// The fluid's fixed Eulerian box around the sample (the octant/quadrant
       /// x_d >= 0 with symmetry), reaching Box width Radius sideways from the
       /// axis and Box margin Radius beyond the plates' starting positions;
-      /// coarse cells of Radius/4, then Global refinement.  Boundary ids:
-      /// symmetry planes as on the sample mesh, open faces 0.
+      /// coarse cells of Radius/4, then (with @p refine) Global refinement.
+      /// Boundary ids: symmetry planes as on the sample mesh, open faces 0.
       void
-      create_box_mesh(
-        dealii::parallel::distributed::Triangulation<dim> &tria) const;
+      create_box_mesh(dealii::parallel::distributed::Triangulation<dim> &tria,
+                      const bool refine = true) const;
 
       /// Signed distance (or a function with the same zero set that is a
       /// distance near it) to the sample surface at rest, negative inside.

@@ -39,6 +39,27 @@ namespace Spheroid
             const std::string          &directory,
             const MPI_Comm              mpi_communicator);
 
+      /// The outputs written so far (time, pvtu file) and the time of the
+      /// last, for checkpoints.
+      const std::vector<std::pair<double, std::string>> &
+      written() const
+      {
+        return records;
+      }
+      double
+      last_time() const
+      {
+        return last_output_time;
+      }
+      /// Continues after the outputs @p written, the last at @p last_time.
+      void
+      restore(const std::vector<std::pair<double, std::string>> &written,
+              const double                                       last_time)
+      {
+        records          = written;
+        last_output_time = last_time;
+      }
+
       double       interval       = 6;
       bool         enabled        = true;
       unsigned int n_subdivisions = 2;

@@ -16,6 +16,7 @@ namespace Spheroid
      * order in which the first row introduced them.  Rank 0 rewrites the whole
      * file after every row through a temporary file and a rename, so the file
      * on disk is always complete and valid, even if the run is killed.
+     * Beside it, statistics.md documents each column and its unit.
      *
      * (deal.II's TableHandler writes no CSV, and the contract fixes CSV.)
      */
@@ -39,9 +40,33 @@ namespace Spheroid
       double
       last_value(const std::string &column) const;
 
+      /// The column names, in the file's order.
+      const std::vector<std::string> &
+      column_names() const
+      {
+        return columns;
+      }
+
+      /// The finished rows, exactly (the file holds 12 digits).
+      const std::vector<std::vector<double>> &
+      finished_rows() const
+      {
+        return rows;
+      }
+
+      /// Replaces the table by @p names and @p values (from a checkpoint)
+      /// and writes the file.
+      void
+      restore(const std::vector<std::string>         &names,
+              const std::vector<std::vector<double>> &values);
+
     private:
       void
       write() const;
+      /// Writes the documentation of the columns beside the file, with the
+      /// extension .md (statistics.md).
+      void
+      write_documentation() const;
 
       std::string                                 filename;
       MPI_Comm                                    mpi_communicator;

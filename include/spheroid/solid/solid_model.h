@@ -4,6 +4,8 @@
 #include <deal.II/base/parameter_handler.h>
 #include <deal.II/base/quadrature_lib.h>
 #include <deal.II/base/quadrature_point_data.h>
+#include <deal.II/distributed/cell_data_transfer.h>
+#include <deal.II/distributed/solution_transfer.h>
 #include <deal.II/dofs/dof_handler.h>
 #include <deal.II/fe/fe_system.h>
 #include <deal.II/fe/mapping_q_cache.h>
@@ -101,6 +103,12 @@ namespace Spheroid
       add_statistics(IO::StatisticsTable &statistics) override;
       void
       write_fields(const double t) override;
+      void
+      attach_checkpoint_data() override;
+      std::string
+      detach_checkpoint_data() override;
+      void
+      resume(const std::string &rank_state) override;
 
     private:
       using CellIterator =
@@ -111,6 +119,9 @@ namespace Spheroid
       struct CopyData;
 
       // Set-up (solid_model.cc)
+      /// Everything but the mesh and the initial state's assembly.
+      void
+      setup_system();
       void
       make_constraints();
       void
@@ -189,6 +200,16 @@ namespace Spheroid
       double             force_scale;             ///< G0 R^(dim-1) [N, 2D: N/m]
       double             pressure_residual_scale; ///< G0 / R [Pa/m]
       unsigned int       linear_iterations = 0;
+
+      /// The transfers of a checkpoint being written (solid_checkpoint.cc).
+      std::unique_ptr<
+        dealii::parallel::distributed::SolutionTransfer<dim, Vector>>
+        solution_transfer;
+      std::unique_ptr<
+        dealii::parallel::distributed::
+          CellDataTransfer<dim, dim, std::vector<std::vector<double>>>>
+                                       history_transfer;
+      std::vector<std::vector<double>> packed_history;
     };
   } // namespace Solid
 } // namespace Spheroid

@@ -1,0 +1,139 @@
+// The fluid's checkpoints: the level set, the tensor fields and the flow go
+// with the mesh through SolutionTransfer; the plates' remembered contact set
+// (points of this rank's part of the surface) and a few numbers as bytes.
+
+#include <deal.II/base/utilities.h>
+
+#include <spheroid/fluid/fluid_model.h>
+
+#include <boost/serialization/array_wrapper.hpp>
+#include <boost/serialization/vector.hpp>
+
+namespace Spheroid
+{
+  namespace Fluid
+  {
+    using namespace dealii;
+
+    namespace
+    {
+      /// What the accepted state holds besides the fields on the mesh.
+      template <int dim>
+      struct FluidRankState
+      {
+        double       initial_volume = 0;
+        unsigned int base_level     = 0;
+        bool         first_set_held = false;
+        /// The remembered contact set of the upper (0) and lower (1) plate.
+        std::array<std::vector<Point<dim>>, 2> contact_points;
+        std::array<std::vector<bool>, 2>       contact_pushed;
+
+        template <class Archive>
+        void
+        serialize(Archive &archive, const unsigned int)
+        {
+          archive &initial_volume &base_level &first_set_held;
+          for (unsigned int k = 0; k < 2; ++k)
+            archive &contact_points[k] & contact_pushed[k];
+        }
+      };
+    } // namespace
+
+
+
+    template <int dim>
+    void
+    FluidModel<dim>::attach_checkpoint_data()
+    {
+      const std::vector<Vector *> scalars = scalar_field_vectors(fields);
+      scalar_checkpoint_transfer =
+        std::make_unique<parallel::distributed::SolutionTransfer<dim, Vector>>(
+          scalar_dof_handler);
+      scalar_checkpoint_transfer->prepare_for_serialization(
+        std::vector<const Vector *>(scalars.begin(), scalars.end()));
+      flow_checkpoint_transfer =
+        std::make_unique<parallel::distributed::SolutionTransfer<dim, Vector>>(
+          flow_dof_handler);
+      flow_checkpoint_transfer->prepare_for_serialization(
+        std::vector<const Vector *>{&flow_solution, &old_flow_solution});
+    }
+
+
+
+    template <int dim>
+    std::string
+    FluidModel<dim>::detach_checkpoint_data()
+    {
+      scalar_checkpoint_transfer.reset();
+      flow_checkpoint_transfer.reset();
+      FluidRankState<dim> state;
+      state.initial_volume = initial_volume;
+      state.base_level     = base_level;
+      state.first_set_held = first_set_held;
+      for (unsigned int k = 0; k < 2; ++k)
+        {
+          state.contact_points[k] = last_contact_set[k].stored_points();
+          state.contact_pushed[k] = last_contact_set[k].stored_pushed();
+        }
+      const std::vector<char> bytes = Utilities::pack(state, false);
+      return std::string(bytes.begin(), bytes.end());
+    }
+
+
+
+    template <int dim>
+    void
+    FluidModel<dim>::resume(const std::string &rank_state)
+    {
+      const FluidRankState<dim> state = Utilities::unpack<FluidRankState<dim>>(
+        std::vector<char>(rank_state.begin(), rank_state.end()), false);
+      base_level = state.base_level;
+      setup_flow();
+      setup_scalars();
+      setup_mesh_data();
+      law.set_time_step(context.run.time_step);
+
+      // The same order as in attach_checkpoint_data().
+      const MPI_Comm              comm    = context.mpi_communicator;
+      const std::vector<Vector *> scalars = scalar_field_vectors(fields);
+      {
+        std::vector<Vector> values(scalars.size(), Vector(scalar_owned, comm));
+        std::vector<Vector *> targets;
+        for (Vector &v : values)
+          targets.push_back(&v);
+        parallel::distributed::SolutionTransfer<dim, Vector> transfer(
+          scalar_dof_handler);
+        transfer.deserialize(targets);
+        for (unsigned int k = 0; k < scalars.size(); ++k)
+          *scalars[k] = values[k];
+      }
+      {
+        std::vector<Vector *> flows = {&flow_solution, &old_flow_solution};
+        std::vector<Vector>   values(flows.size(), Vector(flow_owned, comm));
+        std::vector<Vector *> targets;
+        for (Vector &v : values)
+          targets.push_back(&v);
+        parallel::distributed::SolutionTransfer<dim, Vector> transfer(
+          flow_dof_handler);
+        transfer.deserialize(targets);
+        for (unsigned int k = 0; k < flows.size(); ++k)
+          *flows[k] = values[k];
+      }
+
+      initial_volume = state.initial_volume;
+      first_set_held = state.first_set_held;
+      for (unsigned int k = 0; k < 2; ++k)
+        last_contact_set[k].remember(state.contact_points[k],
+                                     state.contact_pushed[k]);
+      context.pcout << "fluid model: "
+                    << context.triangulation.n_global_active_cells()
+                    << " cells, " << flow_dof_handler.n_dofs()
+                    << " flow DoFs, resumed from the checkpoint" << std::endl;
+    }
+
+
+
+    template class FluidModel<2>;
+    template class FluidModel<3>;
+  } // namespace Fluid
+} // namespace Spheroid
