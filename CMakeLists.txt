@@ -10,6 +10,7 @@ find_package(deal.II 9.4 REQUIRED
 deal_ii_initialize_cached_variables()
 
 project(spheroid VERSION 0.1.0 LANGUAGES CXX)
+include(GNUInstallDirs)
 
 foreach(_feature P4EST TRILINOS MPI)
   if(NOT DEAL_II_WITH_${_feature})
@@ -25,7 +26,9 @@ endif()
 file(GLOB_RECURSE SPHEROID_SOURCES CONFIGURE_DEPENDS
   ${CMAKE_SOURCE_DIR}/source/*.cc)
 add_library(spheroid_lib SHARED ${SPHEROID_SOURCES})
-target_include_directories(spheroid_lib PUBLIC ${CMAKE_SOURCE_DIR}/include)
+target_include_directories(spheroid_lib PUBLIC
+  $<BUILD_INTERFACE:${CMAKE_SOURCE_DIR}/include>
+  $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 
 # The version and git commit, refreshed at every build (source/core/version.cc).
 set(SPHEROID_VERSION_INFO ${CMAKE_BINARY_DIR}/generated/spheroid_version_info.h)
@@ -43,6 +46,29 @@ deal_ii_setup_target(spheroid_lib)
 add_executable(spheroid app/spheroid.cc)
 target_link_libraries(spheroid spheroid_lib)
 deal_ii_setup_target(spheroid)
+
+# cmake --install: the executable, the library with its headers, and a
+# package configuration for find_package(spheroid) (cmake/spheroidConfig.cmake.in).
+install(TARGETS spheroid spheroid_lib EXPORT spheroidTargets
+  RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR}
+  LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
+install(DIRECTORY ${CMAKE_SOURCE_DIR}/include/spheroid
+  DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+set(SPHEROID_CMAKE_DIR ${CMAKE_INSTALL_LIBDIR}/cmake/spheroid)
+install(EXPORT spheroidTargets NAMESPACE spheroid::
+  DESTINATION ${SPHEROID_CMAKE_DIR})
+include(CMakePackageConfigHelpers)
+configure_package_config_file(${CMAKE_SOURCE_DIR}/cmake/spheroidConfig.cmake.in
+  ${CMAKE_BINARY_DIR}/spheroidConfig.cmake
+  INSTALL_DESTINATION ${SPHEROID_CMAKE_DIR})
+write_basic_package_version_file(${CMAKE_BINARY_DIR}/spheroidConfigVersion.cmake
+  COMPATIBILITY SameMinorVersion)
+install(FILES ${CMAKE_BINARY_DIR}/spheroidConfig.cmake
+  ${CMAKE_BINARY_DIR}/spheroidConfigVersion.cmake
+  DESTINATION ${SPHEROID_CMAKE_DIR})
+# The executable finds the library where it is installed.
+set_target_properties(spheroid PROPERTIES
+  INSTALL_RPATH "$ORIGIN/../${CMAKE_INSTALL_LIBDIR}")
 
 add_custom_target(indent
   COMMAND ${CMAKE_SOURCE_DIR}/scripts/indent.sh

@@ -259,7 +259,7 @@ def parameter(text, name, default):
         return default
 
 
-def write_html(out, rows, figures, scenes, measured_note, misfits):
+def write_html(out, rows, figures, scenes, measured_note, misfits, version):
     table = html_table(rows, list(rows[0].keys()), missing="n/a")
     misfit_html = ""
     if misfits:
@@ -279,7 +279,7 @@ table{{border-collapse:collapse}}td,th{{border:1px solid #aaa;padding:2px 6px}}
 img{{max-width:48%}}pre{{background:#f4f4f4;font-size:80%}}</style></head>
 <body>
 <h1>Solid against fluid</h1>
-<p>spheroid {html.escape(software_version())}, report written
+<p>{html.escape(version)}, report written
 {datetime.datetime.now().strftime("%Y-%m-%d %H:%M")}.  Both models on the
 same scene, each release scenario; the numbers behind every figure are in
 <code>summary.csv</code> and <code>runs/*/statistics.csv</code>.</p>
@@ -379,7 +379,8 @@ def main():
                 writer.writerow([k, f"{v:.8g}"])
     write_html(out, rows,
                {"force": "force.png", "height": "height.png",
-                "maps": map_files}, scenes, note, misfits)
+                "maps": map_files}, scenes, note, misfits,
+               software_version(args.spheroid))
     print(f"report: {os.path.join(out, 'index.html')}")
 
 

@@ -335,7 +335,7 @@ def write_page(rows, models, cases, args):
 table{{border-collapse:collapse;font-size:85%}}
 td,th{{border:1px solid #aaa;padding:2px 5px}}</style></head><body>
 <h1>Stability map</h1>
-<p>spheroid {html.escape(software_version())}, written
+<p>{html.escape(software_version(args.spheroid))}, written
 {datetime.datetime.now().strftime("%Y-%m-%d %H:%M")}.  Each case changes the
 base case (relaxation time 10 s, alpha 0.2, beta 0.2, compression 49 % of
 the height at 3 um/s, hold {HOLD_TIME:g} s, slow release, time step 0.5 s)

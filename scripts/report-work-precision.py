@@ -233,14 +233,14 @@ def main():
         writer.writerows(rows)
 
     table = html_table(rows, keys)
-    version = software_version()
+    version = software_version(args.spheroid)
     page = f"""<!DOCTYPE html>
 <html><head><meta charset="utf-8"><title>spheroid: error against run time</title>
 <style>body{{font-family:sans-serif;max-width:72em;margin:auto}}
 table{{border-collapse:collapse}}td,th{{border:1px solid #aaa;padding:2px 6px}}
 pre{{background:#f4f4f4;font-size:80%}}</style></head><body>
 <h1>Error against run time</h1>
-<p>spheroid {html.escape(version)}, written
+<p>{html.escape(version)}, written
 {datetime.datetime.now().strftime("%Y-%m-%d %H:%M")}.  The reference of
 each scene is its run on the finest mesh with half the smallest time step
 (the mesh ladder runs at the scene's time step, the time-step ladder on the

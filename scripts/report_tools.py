@@ -33,15 +33,24 @@ def run_environment():
                 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM="1")
 
 
-def software_version():
-    """git describe of the checkout, or "unknown"."""
+def software_version(spheroid):
+    """What `spheroid --version` says of the executable @p spheroid (its
+    version, the git commit it was built from, deal.II's version), else git
+    describe of the checkout."""
+    try:
+        line = subprocess.run([spheroid, "--version"], capture_output=True,
+                              text=True, env=run_environment()).stdout.strip()
+        if line:
+            return line
+    except OSError:
+        pass
     try:
         described = subprocess.run(
             ["git", "-C", ROOT, "describe", "--always", "--dirty"],
             capture_output=True, text=True).stdout.strip()
     except OSError:
         described = ""
-    return described or "unknown"
+    return "spheroid " + (described or "unknown")
 
 
 def html_table(rows, keys, missing=""):

@@ -36,8 +36,11 @@ foreach(_prm ${_application_tests})
 endforeach()
 
 # Checkpoints: a run killed part-way (SIGKILL) and resumed reproduces the
-# uninterrupted statistics, for each model on 1 and 2 ranks.
-foreach(_scene sphere_axisymmetric_sticking fluid_sphere_axisymmetric_refined)
+# uninterrupted statistics, for each model on 1 and 2 ranks: the solid's
+# sticking anchors (axisymmetric) and 3D octant (with HDF5 fields), the
+# fluid with its mesh following the surface.
+foreach(_scene sphere_axisymmetric_sticking sphere_3d_octant
+               fluid_sphere_axisymmetric_refined)
   foreach(_ranks 1 2)
     set(_test checkpoint/${_scene}.mpirun=${_ranks})
     add_test(NAME ${_test}
@@ -93,3 +96,9 @@ add_test(NAME bad_input/missing_file
     -DEXPECTED=no-such-file.prm
     -DWORKDIR=${CMAKE_CURRENT_BINARY_DIR}/bad_input/missing_file
     -P ${CMAKE_CURRENT_SOURCE_DIR}/run_bad_input_test.cmake)
+
+# cmake --install, and find_package(spheroid) from a downstream code.
+add_test(NAME install/downstream
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/install/check_install.sh
+    ${PROJECT_BINARY_DIR} ${CMAKE_CURRENT_BINARY_DIR}/install
+    ${CMAKE_CURRENT_SOURCE_DIR}/install/downstream)

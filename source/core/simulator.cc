@@ -297,7 +297,7 @@ namespace Spheroid
 
     state = checkpoint_contents->run_state;
     statistics->restore(state.statistics_columns, state.statistics_rows);
-    field_output.restore(state.field_records, state.last_field_output_time);
+    field_output.restore_state(state.field_output);
     summary.peak_force           = state.peak_force;
     summary.force_at_end_of_hold = state.force_at_end_of_hold;
     summary.hold_completed       = state.hold_completed;
@@ -321,15 +321,14 @@ namespace Spheroid
     triangulation.save(mesh_file);
     const std::string rank_state = model->detach_checkpoint_data();
 
-    state.wall_time              = earlier_wall_time + wall_clock.wall_time();
-    state.peak_force             = summary.peak_force;
-    state.force_at_end_of_hold   = summary.force_at_end_of_hold;
-    state.hold_completed         = summary.hold_completed;
-    state.final_height           = summary.final_height;
-    state.statistics_columns     = statistics->column_names();
-    state.statistics_rows        = statistics->finished_rows();
-    state.field_records          = field_output.written();
-    state.last_field_output_time = field_output.last_time();
+    state.wall_time            = earlier_wall_time + wall_clock.wall_time();
+    state.peak_force           = summary.peak_force;
+    state.force_at_end_of_hold = summary.force_at_end_of_hold;
+    state.hold_completed       = summary.hold_completed;
+    state.final_height         = summary.final_height;
+    state.statistics_columns   = statistics->column_names();
+    state.statistics_rows      = statistics->finished_rows();
+    state.field_output         = field_output.saved_state();
     checkpoint.finish_writing(state, parameter_values, rank_state);
   }
 

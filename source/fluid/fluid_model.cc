@@ -113,6 +113,13 @@ namespace Spheroid
                         "Parallel sparse direct solver (Trilinos Amesos) for "
                         "the transport systems, and for the Stokes system "
                         "when Stokes solver = direct.");
+      prm.declare_entry("Direct solver ordering",
+                        "automatic",
+                        Patterns::Selection("automatic|metis"),
+                        "The fill-reducing ordering of Amesos_Mumps: "
+                        "automatic (MUMPS chooses among its own) or metis "
+                        "(METIS's nested dissection of the matrix graph, "
+                        "gathered on one rank).");
       prm.declare_entry("Stokes solver",
                         "direct",
                         Patterns::Selection("direct|iterative"),
@@ -149,6 +156,7 @@ namespace Spheroid
       max_interface_courant =
         prm.get_double("Maximum interface Courant number");
       direct_solver    = prm.get("Direct solver");
+      metis_ordering   = (prm.get("Direct solver ordering") == "metis");
       iterative_stokes = (prm.get("Stokes solver") == "iterative");
       stokes_tolerance = prm.get_double("Stokes solver tolerance");
       max_stokes_iterations =
@@ -212,10 +220,14 @@ namespace Spheroid
       , scalar_fe(1)
       , scalar_dof_handler(context.triangulation)
       , quadrature(3)
-      , flow_solver(parameters.direct_solver, "Fluid solver/Direct solver")
+      , flow_solver(parameters.direct_solver,
+                    "Fluid solver/Direct solver",
+                    parameters.metis_ordering)
       , iterative_flow_solver(parameters.stokes_tolerance,
                               parameters.max_stokes_iterations)
-      , transport_solver(parameters.direct_solver, "Fluid solver/Direct solver")
+      , transport_solver(parameters.direct_solver,
+                         "Fluid solver/Direct solver",
+                         parameters.metis_ordering)
     {
       AssertThrow(context.material.beta < 1,
                   ExcMessage("Material/Beta must be below 1 for the fluid "

@@ -59,6 +59,13 @@ namespace Spheroid
                         Patterns::Selection("Amesos_Mumps|Amesos_Klu"),
                         "Parallel sparse direct solver (Trilinos Amesos) for "
                         "the Newton systems.");
+      prm.declare_entry("Direct solver ordering",
+                        "automatic",
+                        Patterns::Selection("automatic|metis"),
+                        "The fill-reducing ordering of Amesos_Mumps: "
+                        "automatic (MUMPS chooses among its own) or metis "
+                        "(METIS's nested dissection of the matrix graph, "
+                        "gathered on one rank).");
       prm.leave_subsection();
     }
 
@@ -74,6 +81,7 @@ namespace Spheroid
       max_newton_iterations = prm.get_integer("Maximum Newton iterations");
       max_line_search_steps = prm.get_integer("Line search steps");
       direct_solver         = prm.get("Direct solver");
+      metis_ordering        = (prm.get("Direct solver ordering") == "metis");
       prm.leave_subsection();
     }
 
@@ -115,7 +123,9 @@ namespace Spheroid
       , mapping(parameters.displacement_degree)
       , quadrature(parameters.displacement_degree + 1)
       , face_quadrature(parameters.displacement_degree + 1)
-      , direct_solver(parameters.direct_solver, "Solid solver/Direct solver")
+      , direct_solver(parameters.direct_solver,
+                      "Solid solver/Direct solver",
+                      parameters.metis_ordering)
     {
       const double R = context.geometry.radius;
       // Forces are per unit depth in planar 2D.

@@ -12,6 +12,7 @@ clear line.
 import csv
 import math
 import os
+import re
 import subprocess
 import sys
 
@@ -63,6 +64,8 @@ with open(os.path.join(out, "index.html")) as f:
     page = f.read()
 check(all(f in page for f in ("force.png", "von-mises-fluid-slow.png")),
       "the page shows the figures")
+check(re.search(r"spheroid \d+\.\d+\.\d+, commit [0-9a-f]+", page) is not None,
+      "the page names the version and commit of the binary")
 
 with open(os.path.join(out, "summary.csv"), newline="") as f:
     rows = list(csv.DictReader(f))

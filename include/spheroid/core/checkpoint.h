@@ -34,10 +34,10 @@ namespace Spheroid
     bool         hold_completed       = false;
     double       final_height         = 0;
 
-    std::vector<std::string>                    statistics_columns;
-    std::vector<std::vector<double>>            statistics_rows;
-    std::vector<std::pair<double, std::string>> field_records;
-    double                                      last_field_output_time = 0;
+    std::vector<std::string>         statistics_columns;
+    std::vector<std::vector<double>> statistics_rows;
+    /// IO::FieldOutput::saved_state().
+    std::string field_output;
 
     template <class Archive>
     void
@@ -45,7 +45,7 @@ namespace Spheroid
     {
       archive &time &step &allowed_time_step &wall_time &peak_force
         &force_at_end_of_hold &hold_completed &final_height &statistics_columns
-          &statistics_rows &field_records &last_field_output_time;
+          &statistics_rows &field_output;
     }
   };
 

@@ -9,6 +9,7 @@
 
 #include <memory>
 #include <string>
+#include <vector>
 
 namespace Spheroid
 {
@@ -23,8 +24,14 @@ namespace Spheroid
   {
   public:
     /// @p solver_name: "Amesos_Mumps" or "Amesos_Klu"; @p entry names the
-    /// parameter that chose it, for the error message.
-    DirectSolver(const std::string &solver_name, const std::string &entry);
+    /// parameter that chose it, for the error message.  With
+    /// @p metis_ordering MUMPS factorises in the nested-dissection order
+    /// that METIS computes from the matrix graph (gathered on rank 0),
+    /// instead of the ordering it chooses itself (Debian's MUMPS has PORD,
+    /// AMD, AMF and QAMD).
+    DirectSolver(const std::string &solver_name,
+                 const std::string &entry,
+                 const bool         metis_ordering = false);
 
     /// Solves matrix x = rhs (owned vectors).  With @p refactorise = false
     /// the factors of the last call are used again (same matrix, same
@@ -40,8 +47,16 @@ namespace Spheroid
     reset();
 
   private:
+    /// The pivot order for MUMPS (ICNTL(7) = 1) from METIS_NodeND, on
+    /// rank 0; MUMPS keeps a pointer to it.
+    void
+    compute_metis_ordering(
+      const dealii::TrilinosWrappers::SparseMatrix &matrix);
+
     std::string                           solver_name;
     std::string                           entry;
+    bool                                  metis_ordering;
+    std::vector<int>                      pivot_order;
     std::unique_ptr<Epetra_LinearProblem> problem;
     std::unique_ptr<Amesos_BaseSolver>    solver;
     /// The objects the solver was bound to.

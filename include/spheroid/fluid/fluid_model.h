@@ -53,6 +53,7 @@ namespace Spheroid
       /// refine within this many cell sizes of the surface
       double      interface_refinement_width = 3;
       std::string direct_solver              = "Amesos_Mumps";
+      bool        metis_ordering             = false;
       /// Stokes solves by FGMRES with a block preconditioner, else direct.
       bool         iterative_stokes      = false;
       double       stokes_tolerance      = 1e-8;

@@ -14,9 +14,11 @@ namespace Spheroid
   namespace IO
   {
     /**
-     * Writes the fields of a model for ParaView: one solution-NNNN.pvtu (with
-     * its .vtu pieces) per output time, and solution.pvd indexing them by
-     * time (subsection "Output").
+     * Writes the fields of a model for ParaView (subsection "Output"): one
+     * solution_NNNN.pvtu (with a .vtu piece a rank) per output time and
+     * solution.pvd indexing them by time, or, with Output format = hdf5,
+     * one solution_NNNN.h5 (written by all ranks together) and
+     * solution.xdmf.
      */
     class FieldOutput
     {
@@ -39,33 +41,22 @@ namespace Spheroid
             const std::string          &directory,
             const MPI_Comm              mpi_communicator);
 
-      /// The outputs written so far (time, pvtu file) and the time of the
-      /// last, for checkpoints.
-      const std::vector<std::pair<double, std::string>> &
-      written() const
-      {
-        return records;
-      }
-      double
-      last_time() const
-      {
-        return last_output_time;
-      }
-      /// Continues after the outputs @p written, the last at @p last_time.
+      /// The outputs written so far, as bytes (for checkpoints).
+      std::string
+      saved_state() const;
+      /// Continues after the outputs of saved_state().
       void
-      restore(const std::vector<std::pair<double, std::string>> &written,
-              const double                                       last_time)
-      {
-        records          = written;
-        last_output_time = last_time;
-      }
+      restore_state(const std::string &state);
 
       double       interval       = 6;
       bool         enabled        = true;
       unsigned int n_subdivisions = 2;
+      /// HDF5 and XDMF instead of VTU and PVD.
+      bool hdf5 = false;
 
     private:
       std::vector<std::pair<double, std::string>> records;
+      std::vector<dealii::XDMFEntry>              xdmf_entries;
       double                                      last_output_time = -1e300;
     };
   } // namespace IO

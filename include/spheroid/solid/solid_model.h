@@ -42,6 +42,7 @@ namespace Spheroid
       unsigned int max_newton_iterations = 15;
       unsigned int max_line_search_steps = 5;
       std::string  direct_solver         = "Amesos_Mumps";
+      bool         metis_ordering        = false;
     };
 
     /// Where a surface quadrature point first touched a plate (sticking).
