@@ -7,7 +7,10 @@ Runs SCENE.prm (with the .inc files beside it) three times in WORKDIR:
   uninterrupted/  the whole run, a checkpoint every 3 steps;
   resumed/        the same, killed (SIGKILL to the whole process group)
                   once it has written a checkpoint and 40 % of its rows,
-                  then run again with Resume computation = true;
+                  its last checkpoint then moved to checkpoint.old beside
+                  an incomplete checkpoint.tmp (a kill between the renames
+                  that put a new checkpoint in place), and run again with
+                  Resume computation = true;
 and checks that the resumed run's statistics.csv equals the uninterrupted
 one (wall_time aside) to round-off (relative 1e-9; see below), and that its log, fields and
 parameters are in place.  It then tries to resume with another Global
@@ -109,6 +112,16 @@ def main():
              "scene longer" % process.returncode)
     _, partial = read_rows(os.path.join(output, "statistics.csv"))
     print("killed after %d of %d rows" % (len(partial), len(expected)))
+
+    # As if the kill had come while the next checkpoint was being put in
+    # place: the last one already renamed to checkpoint.old, the new one
+    # still incomplete in checkpoint.tmp.
+    shutil.rmtree(os.path.join(output, "checkpoint.tmp"), ignore_errors=True)
+    os.rename(os.path.join(output, "checkpoint"),
+              os.path.join(output, "checkpoint.old"))
+    os.makedirs(os.path.join(output, "checkpoint.tmp"))
+    with open(os.path.join(output, "checkpoint.tmp", "state"), "wb") as f:
+        f.write(b"incomplete")
 
     with open(os.path.join(resumed, "resume.prm"), "w") as f:
         f.write("include run.prm\nset Resume computation = true\n")
