@@ -77,9 +77,12 @@ namespace Spheroid
       last_output_time = t;
       if (hdf5)
         {
-          // Points shared by cells are written once.
+          // Each cell keeps its own copy of its vertices: merged vertices
+          // would carry one value of the fields that jump between cells
+          // (the cell-wise von Mises stress, a discontinuous pressure).
           dealii::DataOutBase::DataOutFilter filter(
-            dealii::DataOutBase::DataOutFilterFlags(true, true));
+            dealii::DataOutBase::DataOutFilterFlags(
+              /*filter_duplicate_vertices=*/false, /*xdmf_hdf5_output=*/true));
           data_out.write_filtered_data(filter);
           const std::string h5 =
             "solution_" +
