@@ -107,6 +107,15 @@ def main():
                 break
             time.sleep(0.01)
         process.wait()
+        # mpirun is gone; wait (up to 10 s: a dead rank may linger
+        # unreaped) for its ranks, which the kill reaches too.
+        give_up = time.time() + 10
+        while time.time() < give_up:
+            try:
+                os.killpg(process.pid, 0)
+            except (ProcessLookupError, PermissionError):
+                break
+            time.sleep(0.01)
     if process.returncode >= 0:
         fail("the run ended (status %d) before it could be killed; make the "
              "scene longer" % process.returncode)
@@ -119,7 +128,7 @@ def main():
     shutil.rmtree(os.path.join(output, "checkpoint.tmp"), ignore_errors=True)
     os.rename(os.path.join(output, "checkpoint"),
               os.path.join(output, "checkpoint.old"))
-    os.makedirs(os.path.join(output, "checkpoint.tmp"))
+    os.makedirs(os.path.join(output, "checkpoint.tmp"), exist_ok=True)
     with open(os.path.join(output, "checkpoint.tmp", "state"), "wb") as f:
         f.write(b"incomplete")
 
