@@ -26,6 +26,20 @@ namespace Spheroid
 
 
   void
+  DirectSolver::declare_ordering_parameter(ParameterHandler &prm)
+  {
+    prm.declare_entry("Direct solver ordering",
+                      "automatic",
+                      Patterns::Selection("automatic|metis"),
+                      "The fill-reducing ordering of Amesos_Mumps: automatic "
+                      "(MUMPS chooses among its own) or metis (METIS's "
+                      "nested dissection of the matrix graph, gathered on "
+                      "one rank).");
+  }
+
+
+
+  void
   DirectSolver::compute_metis_ordering(
     const TrilinosWrappers::SparseMatrix &matrix)
   {

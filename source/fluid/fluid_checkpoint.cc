@@ -37,6 +37,26 @@ namespace Spheroid
             archive &contact_points[k] & contact_pushed[k];
         }
       };
+
+      /// Restores @p fields (ghosted) of @p dof_handler from the data that
+      /// the next SolutionTransfer attached to the loaded mesh, in order.
+      template <int dim, typename VectorType>
+      void
+      deserialize_fields(const DoFHandler<dim>           &dof_handler,
+                         const IndexSet                  &owned,
+                         const std::vector<VectorType *> &fields,
+                         const MPI_Comm                   comm)
+      {
+        std::vector<VectorType> values(fields.size(), VectorType(owned, comm));
+        std::vector<VectorType *> targets;
+        for (VectorType &v : values)
+          targets.push_back(&v);
+        parallel::distributed::SolutionTransfer<dim, VectorType> transfer(
+          dof_handler);
+        transfer.deserialize(targets);
+        for (unsigned int k = 0; k < fields.size(); ++k)
+          *fields[k] = values[k];
+      }
     } // namespace
 
 
@@ -94,31 +114,15 @@ namespace Spheroid
       law.set_time_step(context.run.time_step);
 
       // The same order as in attach_checkpoint_data().
-      const MPI_Comm              comm    = context.mpi_communicator;
-      const std::vector<Vector *> scalars = scalar_field_vectors(fields);
-      {
-        std::vector<Vector> values(scalars.size(), Vector(scalar_owned, comm));
-        std::vector<Vector *> targets;
-        for (Vector &v : values)
-          targets.push_back(&v);
-        parallel::distributed::SolutionTransfer<dim, Vector> transfer(
-          scalar_dof_handler);
-        transfer.deserialize(targets);
-        for (unsigned int k = 0; k < scalars.size(); ++k)
-          *scalars[k] = values[k];
-      }
-      {
-        std::vector<Vector *> flows = {&flow_solution, &old_flow_solution};
-        std::vector<Vector>   values(flows.size(), Vector(flow_owned, comm));
-        std::vector<Vector *> targets;
-        for (Vector &v : values)
-          targets.push_back(&v);
-        parallel::distributed::SolutionTransfer<dim, Vector> transfer(
-          flow_dof_handler);
-        transfer.deserialize(targets);
-        for (unsigned int k = 0; k < flows.size(); ++k)
-          *flows[k] = values[k];
-      }
+      deserialize_fields(scalar_dof_handler,
+                         scalar_owned,
+                         scalar_field_vectors(fields),
+                         context.mpi_communicator);
+      deserialize_fields(flow_dof_handler,
+                         flow_owned,
+                         std::vector<Vector *>{&flow_solution,
+                                               &old_flow_solution},
+                         context.mpi_communicator);
 
       initial_volume = state.initial_volume;
       first_set_held = state.first_set_held;

@@ -113,13 +113,7 @@ namespace Spheroid
                         "Parallel sparse direct solver (Trilinos Amesos) for "
                         "the transport systems, and for the Stokes system "
                         "when Stokes solver = direct.");
-      prm.declare_entry("Direct solver ordering",
-                        "automatic",
-                        Patterns::Selection("automatic|metis"),
-                        "The fill-reducing ordering of Amesos_Mumps: "
-                        "automatic (MUMPS chooses among its own) or metis "
-                        "(METIS's nested dissection of the matrix graph, "
-                        "gathered on one rank).");
+      DirectSolver::declare_ordering_parameter(prm);
       prm.declare_entry("Stokes solver",
                         "direct",
                         Patterns::Selection("direct|iterative"),

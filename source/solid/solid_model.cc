@@ -59,13 +59,7 @@ namespace Spheroid
                         Patterns::Selection("Amesos_Mumps|Amesos_Klu"),
                         "Parallel sparse direct solver (Trilinos Amesos) for "
                         "the Newton systems.");
-      prm.declare_entry("Direct solver ordering",
-                        "automatic",
-                        Patterns::Selection("automatic|metis"),
-                        "The fill-reducing ordering of Amesos_Mumps: "
-                        "automatic (MUMPS chooses among its own) or metis "
-                        "(METIS's nested dissection of the matrix graph, "
-                        "gathered on one rank).");
+      DirectSolver::declare_ordering_parameter(prm);
       prm.leave_subsection();
     }
 

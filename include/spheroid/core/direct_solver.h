@@ -1,6 +1,7 @@
 #ifndef spheroid_core_direct_solver_h
 #define spheroid_core_direct_solver_h
 
+#include <deal.II/base/parameter_handler.h>
 #include <deal.II/lac/trilinos_sparse_matrix.h>
 #include <deal.II/lac/trilinos_vector.h>
 
@@ -32,6 +33,11 @@ namespace Spheroid
     DirectSolver(const std::string &solver_name,
                  const std::string &entry,
                  const bool         metis_ordering = false);
+
+    /// Declares "Direct solver ordering" (automatic | metis) in the current
+    /// subsection of @p prm, for a model whose direct solver takes it.
+    static void
+    declare_ordering_parameter(dealii::ParameterHandler &prm);
 
     /// Solves matrix x = rhs (owned vectors).  With @p refactorise = false
     /// the factors of the last call are used again (same matrix, same
