@@ -30,7 +30,7 @@ foreach(_prm ${_application_tests})
         -DMPIEXEC=${DEAL_II_MPIEXEC}
         -DNUMDIFF=${NUMDIFF_EXECUTABLE}
         -DWORKDIR=${CMAKE_CURRENT_BINARY_DIR}/application/${_name}.mpirun=${_ranks}
-        -P ${CMAKE_CURRENT_SOURCE_DIR}/run_application_test.cmake)
+        -P ${PROJECT_SOURCE_DIR}/cmake/run_application_test.cmake)
     set_tests_properties(${_test} PROPERTIES TIMEOUT 600 PROCESSORS ${_ranks})
   endforeach()
 endforeach()
@@ -85,7 +85,7 @@ foreach(_prm ${_bad_inputs})
       -DSPHEROID=$<TARGET_FILE:spheroid>
       -DPRM=${_prm}
       -DWORKDIR=${CMAKE_CURRENT_BINARY_DIR}/bad_input/${_name}
-      -P ${CMAKE_CURRENT_SOURCE_DIR}/run_bad_input_test.cmake)
+      -P ${PROJECT_SOURCE_DIR}/cmake/run_bad_input_test.cmake)
 endforeach()
 
 # A parameter file that does not exist.
@@ -95,7 +95,7 @@ add_test(NAME bad_input/missing_file
     -DPRM=${CMAKE_CURRENT_BINARY_DIR}/no-such-file.prm
     -DEXPECTED=no-such-file.prm
     -DWORKDIR=${CMAKE_CURRENT_BINARY_DIR}/bad_input/missing_file
-    -P ${CMAKE_CURRENT_SOURCE_DIR}/run_bad_input_test.cmake)
+    -P ${PROJECT_SOURCE_DIR}/cmake/run_bad_input_test.cmake)
 
 # cmake --install, and find_package(spheroid) from a downstream code.
 add_test(NAME install/downstream
