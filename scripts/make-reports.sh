@@ -2,7 +2,7 @@
 # Regenerates every published report in doc/reports/ from the committed
 # tree: refuses a tree with uncommitted changes, builds, and runs each
 # report's command (each page names the binary's --version: program,
-# commit, deal.II).  About 40 minutes on 2 cores.
+# commit, deal.II).  About 45 minutes on 2 cores.
 #   scripts/make-reports.sh
 set -euo pipefail
 cd "$(dirname "$0")/.."
