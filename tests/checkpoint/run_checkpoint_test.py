@@ -125,9 +125,16 @@ def main():
     # As if the kill had come while the next checkpoint was being put in
     # place: the last one already renamed to checkpoint.old, the new one
     # still incomplete in checkpoint.tmp.
+    # (The kill itself may have come inside the program's swap: then
+    # checkpoint.old is already there, with or without a newer checkpoint.)
+    current = os.path.join(output, "checkpoint")
+    previous = os.path.join(output, "checkpoint.old")
     shutil.rmtree(os.path.join(output, "checkpoint.tmp"), ignore_errors=True)
-    os.rename(os.path.join(output, "checkpoint"),
-              os.path.join(output, "checkpoint.old"))
+    if os.path.exists(current):
+        shutil.rmtree(previous, ignore_errors=True)
+        os.rename(current, previous)
+    elif not os.path.exists(previous):
+        fail("the killed run left neither checkpoint nor checkpoint.old")
     os.makedirs(os.path.join(output, "checkpoint.tmp"), exist_ok=True)
     with open(os.path.join(output, "checkpoint.tmp", "state"), "wb") as f:
         f.write(b"incomplete")
