@@ -32,7 +32,8 @@ namespace Spheroid
     {
       HomogeneousCompression solution(
         material, schedule, plane_strain, initial_height, cross_section);
-      // Written out from design.md, not taken from the fluid code.
+      // Written out from the law in doc/fluid-model.md, not taken from the
+      // fluid code.
       const double G0              = material.youngs_modulus / 3;
       const double alpha           = material.alpha;
       const double beta            = material.beta;

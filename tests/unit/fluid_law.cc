@@ -13,8 +13,8 @@
 //    A1_12 = lambda1 g (1 - e^-t/lambda1),
 //    A1_11 = 1 + 2 (lambda1 g)^2 (1 - e^-t/lambda1 (1 + t/lambda1)), order 2;
 //  - the paper's A2 (eqs. 18-19, integrated by RK4 with 20000 substeps for
-//    the extension flow) equals (1 - k) B + k A1 (design.md), and alpha = 0
-//    gives A2 = A1 (Oldroyd-B);
+//    the extension flow) equals (1 - k) B + k A1 (doc/fluid-model.md), and
+//    alpha = 0 gives A2 = A1 (Oldroyd-B);
 //  - lambda1 = 1e-4 s << dt = 0.5 s: steady shear stress
 //    (eta_s + G_m lambda1) g + G_inf g t, steady extension
 //    A1_11 - 1 = 2 lambda1 L_11 / (1 - 2 lambda1 L_11) to first order in

@@ -13,7 +13,7 @@ namespace Spheroid
   {
     /**
      * The paper's fluid law (eqs. 17-19) as three elements in parallel
-     * (design.md):
+     * (doc/fluid-model.md):
      *
      *   tau = 2 eta_s D + G_inf (B - I) + G_m (A1 - I),
      *   upper-convected derivative of B  = 0,

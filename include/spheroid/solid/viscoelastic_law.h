@@ -27,7 +27,8 @@ namespace Spheroid
     };
 
     /**
-     * The finite-strain standard linear solid of design.md, in Kirchhoff form:
+     * The finite-strain standard linear solid of doc/solid-model.md, in
+     * Kirchhoff form:
      *
      *   tau = -J p I + G_inf (B - I) + sum_i G_i (F H_i F^T - I),
      *   dH_i/dt = (C^-1 - H_i) / tau_i,  H_i(0) = I,
