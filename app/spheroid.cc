@@ -16,6 +16,7 @@
 #include <spheroid/io/screen_log.h>
 #include <spheroid/io/statistics_columns.h>
 
+#include <cstdlib>
 #include <ctime>
 #include <fstream>
 #include <iomanip>
@@ -164,11 +165,26 @@ namespace
         throw ReportedError();
       }
   }
+
+  /// Keeps Open MPI's parallel file I/O (mesh checkpoints, HDF5 fields)
+  /// away from its shared-memory file-pointer component: that component
+  /// guards each file by a named semaphore in /dev/shm, named after the
+  /// file's base name, which a run killed during a write leaves locked, so
+  /// every later run on the machine that opens a file of that name (the
+  /// next checkpoint, the resumed run) waits for it forever.  The program
+  /// never uses shared file pointers; a user's own choice of the component
+  /// (OMPI_MCA_sharedfp) is kept.  Other MPI libraries ignore the variable.
+  void
+  avoid_shared_memory_file_pointers()
+  {
+    setenv("OMPI_MCA_sharedfp", "^sm", /* overwrite = */ 0);
+  }
 } // namespace
 
 int
 main(int argc, char **argv)
 {
+  avoid_shared_memory_file_pointers();
   dealii::Utilities::MPI::MPI_InitFinalize mpi(argc, argv, 1);
   const bool                               is_root =
     (dealii::Utilities::MPI::this_mpi_process(MPI_COMM_WORLD) == 0);

@@ -5,7 +5,7 @@
 
 Runs SCENE.prm (with the .inc files beside it) three times in WORKDIR:
   uninterrupted/  the whole run, a checkpoint every 3 steps;
-  resumed/        the same, killed (SIGKILL to the whole process group)
+  resumed/        the same, killed (SIGKILL to mpirun and every rank)
                   once it has written a checkpoint and 40 % of its rows,
                   its last checkpoint then moved to checkpoint.old beside
                   an incomplete checkpoint.tmp (a kill between the renames
@@ -15,7 +15,13 @@ and checks that the resumed run's statistics.csv equals the uninterrupted
 one (wall_time aside) to round-off (relative 1e-9; see below), and that its log, fields and
 parameters are in place.  It then tries to resume with another Global
 refinement, which must fail with one line naming that entry.
+
+On more than one rank every run meets the locked semaphore that an Open MPI
+run killed while it saved its mesh leaves in /dev/shm (see
+leave_locked_semaphore); none may wait for it.
 """
+import ctypes
+import ctypes.util
 import os
 import re
 import shutil
@@ -71,12 +77,72 @@ def run(spheroid, mpiexec, ranks, directory, prm="run.prm"):
                               stderr=subprocess.PIPE, text=True, timeout=600)
 
 
+# Open MPI's shared-memory file-pointer component names its semaphore after
+# the base name of the file opened for parallel I/O; the mesh of a
+# checkpoint is saved to mesh_fixed.data.
+STALE_SEMAPHORE = b"/OMPIO_mesh_fixed.data"
+
+
+def libc():
+    library = ctypes.CDLL(ctypes.util.find_library("c"), use_errno=True)
+    library.sem_open.restype = ctypes.c_void_p
+    library.sem_open.argtypes = [ctypes.c_char_p, ctypes.c_int,
+                                 ctypes.c_uint, ctypes.c_uint]
+    library.sem_close.argtypes = [ctypes.c_void_p]
+    library.sem_unlink.argtypes = [ctypes.c_char_p]
+    return library
+
+
+def leave_locked_semaphore():
+    """The semaphore as a run killed inside its mesh's MPI_File_open
+    leaves it: taken, and nobody left to give it back."""
+    c = libc()
+    c.sem_unlink(STALE_SEMAPHORE)
+    semaphore = c.sem_open(STALE_SEMAPHORE, os.O_CREAT, 0o644, 0)
+    if semaphore is None or semaphore == ctypes.c_void_p(-1).value:
+        fail("cannot create the semaphore %s" % STALE_SEMAPHORE)
+    c.sem_close(semaphore)
+
+
+def remove_semaphore():
+    libc().sem_unlink(STALE_SEMAPHORE)
+
+
+def session_members(session):
+    """The processes (mpirun and its ranks) of the session SESSION."""
+    members = []
+    for entry in os.listdir("/proc"):
+        if not entry.isdigit():
+            continue
+        try:
+            with open("/proc/%s/stat" % entry) as f:
+                stat = f.read()
+        except OSError:
+            continue
+        # The fields after the parenthesised command name: state, ppid,
+        # pgrp, session, ...; a zombie is dead already.
+        fields = stat[stat.rindex(")") + 2:].split()
+        if fields[0] != "Z" and int(fields[3]) == session:
+            members.append(int(entry))
+    return members
+
+
+def kill_session(session):
+    for pid in session_members(session):
+        try:
+            os.kill(pid, signal.SIGKILL)
+        except ProcessLookupError:
+            pass
+
+
 def main():
     spheroid, mpiexec, ranks, scene, workdir = sys.argv[1:6]
     ranks = int(ranks)
     os.environ["OMPI_ALLOW_RUN_AS_ROOT"] = "1"
     os.environ["OMPI_ALLOW_RUN_AS_ROOT_CONFIRM"] = "1"
     shutil.rmtree(workdir, ignore_errors=True)
+    if ranks > 1:
+        leave_locked_semaphore()
 
     reference = os.path.join(workdir, "uninterrupted")
     prepare(reference, scene, "set Resume computation = false\n")
@@ -103,19 +169,20 @@ def main():
                 n_rows = 0
             if (n_rows >= kill_after_rows and
                     os.path.exists(os.path.join(output, "checkpoint"))):
-                os.killpg(process.pid, signal.SIGKILL)
+                kill_session(process.pid)
                 break
             time.sleep(0.01)
         process.wait()
-        # mpirun is gone; wait (up to 10 s: a dead rank may linger
-        # unreaped) for its ranks, which the kill reaches too.
-        give_up = time.time() + 10
-        while time.time() < give_up:
-            try:
-                os.killpg(process.pid, 0)
-            except (ProcessLookupError, PermissionError):
-                break
-            time.sleep(0.01)
+        # mpirun puts every rank in a process group of its own, so the ranks
+        # are found by their session; none may outlive the kill, or it
+        # would take the cores from the runs that follow.
+        give_up = time.time() + 30
+        while session_members(process.pid) and time.time() < give_up:
+            kill_session(process.pid)
+            time.sleep(0.05)
+        if session_members(process.pid):
+            fail("processes %s of the killed run are still alive" %
+                 session_members(process.pid))
     if process.returncode >= 0:
         fail("the run ended (status %d) before it could be killed; make the "
              "scene longer" % process.returncode)
@@ -208,4 +275,7 @@ def main():
 
 
 if __name__ == "__main__":
-    main()
+    try:
+        main()
+    finally:
+        remove_semaphore()
