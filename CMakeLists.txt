@@ -18,6 +18,9 @@ foreach(_feature P4EST TRILINOS MPI)
   endif()
 endforeach()
 
+# The optimiser of the fits (source/fit/least_squares.cc).
+find_package(Ceres REQUIRED)
+
 find_program(CCACHE_PROGRAM ccache)
 if(CCACHE_PROGRAM)
   set(CMAKE_CXX_COMPILER_LAUNCHER "${CCACHE_PROGRAM}")
@@ -42,6 +45,7 @@ add_dependencies(spheroid_lib spheroid_version_info)
 target_include_directories(spheroid_lib PRIVATE ${CMAKE_BINARY_DIR}/generated)
 set_target_properties(spheroid_lib PROPERTIES OUTPUT_NAME spheroid)
 deal_ii_setup_target(spheroid_lib)
+target_link_libraries(spheroid_lib Ceres::ceres)
 
 add_executable(spheroid app/spheroid.cc)
 target_link_libraries(spheroid spheroid_lib)

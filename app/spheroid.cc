@@ -13,6 +13,7 @@
 
 #include <spheroid/core/simulator.h>
 #include <spheroid/core/version.h>
+#include <spheroid/fit/curve_fit.h>
 #include <spheroid/io/screen_log.h>
 #include <spheroid/io/statistics_columns.h>
 
@@ -121,6 +122,60 @@ namespace
               << "/solution.pvd" << std::endl;
   }
 
+  void
+  print_start(const std::string &prm_file)
+  {
+    const std::time_t now = std::time(nullptr);
+    std::cout << Spheroid::version_line() << "\n"
+              << prm_file << " on "
+              << dealii::Utilities::MPI::n_mpi_processes(MPI_COMM_WORLD)
+              << " MPI rank(s), started "
+              << std::put_time(std::localtime(&now), "%F %T %Z") << std::endl;
+  }
+
+  /// Fits the Material entries of subsection Fit to its Measured data, or
+  /// with @p validate_only checks the fit's entries, its data and its scene.
+  template <int dim>
+  void
+  fit(dealii::ParameterHandler &prm,
+      const std::string        &prm_file,
+      const bool                validate_only,
+      const bool                is_root)
+  {
+    Spheroid::Fit::validate_fit(prm);
+    // A fit starts afresh; its forward runs take no checkpoints.
+    prm.set("Resume computation", "false");
+    {
+      Spheroid::Simulator<dim> scene(prm, MPI_COMM_WORLD);
+    }
+    if (validate_only)
+      {
+        if (is_root)
+          std::cout << prm_file << ": valid (a fit, Model = "
+                    << prm.get("Model") << ", Dimension = " << dim << ")"
+                    << std::endl;
+        return;
+      }
+    const std::string       directory = prm.get("Output directory");
+    Spheroid::IO::ScreenLog log(directory + "/log.txt", MPI_COMM_WORLD, false);
+    if (is_root)
+      print_start(prm_file);
+    try
+      {
+        Spheroid::Fit::run_fit<dim>(prm, MPI_COMM_WORLD);
+        if (is_root)
+          std::cout << "Results: " << directory << "/fit.csv, " << directory
+                    << "/fit.txt, " << directory
+                    << "/fit-curve.csv and the fitted run's " << directory
+                    << "/statistics.csv" << std::endl;
+      }
+    catch (const std::exception &error)
+      {
+        report_error(error, is_root);
+        throw ReportedError();
+      }
+  }
+
   /// Runs the scene of @p prm (read from @p prm_file), or with
   /// @p validate_only only checks it: the simulator's construction parses
   /// and checks every entry.
@@ -131,6 +186,8 @@ namespace
       const bool                validate_only,
       const bool                is_root)
   {
+    if (Spheroid::Fit::is_fit(prm))
+      return fit<dim>(prm, prm_file, validate_only, is_root);
     Spheroid::Simulator<dim> simulator(prm, MPI_COMM_WORLD);
     if (validate_only)
       {
@@ -144,15 +201,7 @@ namespace
                                 MPI_COMM_WORLD,
                                 simulator.resumes());
     if (is_root)
-      {
-        const std::time_t now = std::time(nullptr);
-        std::cout << Spheroid::version_line() << "\n"
-                  << prm_file << " on "
-                  << dealii::Utilities::MPI::n_mpi_processes(MPI_COMM_WORLD)
-                  << " MPI rank(s), started "
-                  << std::put_time(std::localtime(&now), "%F %T %Z")
-                  << std::endl;
-      }
+      print_start(prm_file);
     try
       {
         const Spheroid::RunSummary summary = simulator.run();

@@ -10,9 +10,10 @@ cd "$(dirname "$0")/.."
 # five times faster than Debian's reference BLAS (it takes over libblas.so.3
 # through update-alternatives).
 # python3-matplotlib: the reports (scripts/report-*.py) draw their figures.
+# libceres-dev: Ceres Solver, the optimiser of the fits (subsection Fit).
 # git: the build records the commit it was made from (spheroid --version).
 packages=(libdeal.ii-dev cmake make g++ numdiff openmpi-bin ccache libopenblas0-pthread
-          python3-matplotlib git)
+          python3-matplotlib libceres-dev git)
 missing=()
 for p in "${packages[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")

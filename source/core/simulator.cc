@@ -1,6 +1,7 @@
 #include <deal.II/base/mpi.h>
 
 #include <spheroid/core/simulator.h>
+#include <spheroid/fit/fit_parameters.h>
 #include <spheroid/fluid/fluid_model.h>
 #include <spheroid/solid/solid_model.h>
 
@@ -26,6 +27,7 @@ namespace Spheroid
     IO::FieldOutput::declare_parameters(prm);
     Solid::SolidModel<3>::declare_parameters(prm);
     Fluid::FluidModel<3>::declare_parameters(prm);
+    Fit::FitParameters::declare_parameters(prm);
   }
 
 
@@ -63,9 +65,12 @@ namespace Spheroid
 
   template <int dim>
   Simulator<dim>::Simulator(ParameterHandler &prm,
-                            const MPI_Comm    mpi_communicator)
+                            const MPI_Comm    mpi_communicator,
+                            const RunOptions &options)
     : mpi_communicator(mpi_communicator)
-    , pcout(std::cout, Utilities::MPI::this_mpi_process(mpi_communicator) == 0)
+    , pcout(std::cout,
+            options.verbose &&
+              Utilities::MPI::this_mpi_process(mpi_communicator) == 0)
     , triangulation(mpi_communicator, Triangulation<dim>::maximum_smoothing)
     , checkpoint(prm.get("Output directory"), mpi_communicator)
   {
@@ -73,6 +78,9 @@ namespace Spheroid
     material.parse_parameters(prm);
     physics.parse_parameters(prm);
     schedule.parse_parameters(prm);
+    if (!options.travel_times.empty())
+      schedule.follow_measured_travel(options.travel_times,
+                                      options.travel_approach);
     geometry.parse_parameters(prm);
     contact.parse_parameters(prm);
     field_output.parse_parameters(prm);

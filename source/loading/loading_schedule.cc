@@ -91,10 +91,45 @@ namespace Spheroid
 
 
 
+    void
+    LoadingSchedule::follow_measured_travel(const std::vector<double> &times,
+                                            const std::vector<double> &approach)
+    {
+      AssertThrow(times.size() >= 2 && times.size() == approach.size() &&
+                    times.front() == 0,
+                  dealii::ExcInternalError());
+      travel_times    = times;
+      travel_approach = approach;
+      const auto   peak = std::max_element(approach.begin(), approach.end());
+      const double largest = *peak;
+      std::size_t  last_held = peak - approach.begin();
+      for (std::size_t i = last_held; i < approach.size(); ++i)
+        if (approach[i] >= 0.995 * largest)
+          last_held = i;
+      compression_time = times[peak - approach.begin()];
+      hold_time        = times[last_held] - compression_time;
+      end_time         = times.back();
+      release          = Release::slow;
+      plate_speed      = (compression_time > 0 ? largest / compression_time : 0);
+    }
+
+
+
     double
     LoadingSchedule::plate_approach(const double t) const
     {
       const double t_clamped = std::max(t, 0.);
+      if (!travel_times.empty())
+        {
+          if (t_clamped >= travel_times.back())
+            return travel_approach.back();
+          const std::size_t i =
+            std::upper_bound(travel_times.begin(), travel_times.end(), t_clamped) -
+            travel_times.begin();
+          const double w = (t_clamped - travel_times[i - 1]) /
+                           (travel_times[i] - travel_times[i - 1]);
+          return (1 - w) * travel_approach[i - 1] + w * travel_approach[i];
+        }
       const double maximum   = plate_speed * compression_time;
       switch (phase(t_clamped))
         {
@@ -114,6 +149,17 @@ namespace Spheroid
     double
     LoadingSchedule::approach_rate(const double t) const
     {
+      if (!travel_times.empty())
+        {
+          if (t <= 0 || t > travel_times.back())
+            return 0;
+          // The segment that ends at or after t (left limit at a sample).
+          const std::size_t i =
+            std::lower_bound(travel_times.begin(), travel_times.end(), t) -
+            travel_times.begin();
+          return (travel_approach[i] - travel_approach[i - 1]) /
+                 (travel_times[i] - travel_times[i - 1]);
+        }
       switch (phase(t))
         {
           case Phase::compression:

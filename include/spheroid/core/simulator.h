@@ -21,6 +21,7 @@
 #include <map>
 #include <memory>
 #include <optional>
+#include <vector>
 
 namespace Spheroid
 {
@@ -37,6 +38,16 @@ namespace Spheroid
     std::string force_unit = " uN";
   };
 
+  /// How a run is driven and what it prints, beyond its parameters.
+  struct RunOptions
+  {
+    /// The step lines and the timer summary on screen (rank 0).
+    bool verbose = true;
+    /// The upper plate's measured travel: times [s] from 0 and approach
+    /// [m]; empty: the constant speed of subsection Loading.
+    std::vector<double> travel_times, travel_approach;
+  };
+
   /**
    * Owns a run: parameters, mesh, time loop with step cut-back, statistics,
    * field output, checkpoints and timer; the physics sits behind
@@ -48,7 +59,9 @@ namespace Spheroid
   public:
     /// Parses @p prm (already filled from the input file); throws with a
     /// message naming the entry on inconsistent input.
-    Simulator(dealii::ParameterHandler &prm, const MPI_Comm mpi_communicator);
+    Simulator(dealii::ParameterHandler &prm,
+              const MPI_Comm            mpi_communicator,
+              const RunOptions         &options = RunOptions());
     ~Simulator();
 
     /// Runs the whole protocol; throws if a step fails even at the smallest
@@ -65,6 +78,13 @@ namespace Spheroid
     resumes() const
     {
       return checkpoint_contents.has_value();
+    }
+
+    /// The rows recorded so far.
+    const IO::StatisticsTable &
+    statistics_table() const
+    {
+      return *statistics;
     }
 
     /// The model, for verification that drives it directly after setup().

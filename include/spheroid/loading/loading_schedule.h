@@ -74,6 +74,19 @@ namespace Spheroid
       std::vector<double>
       phase_boundaries() const;
 
+      /**
+       * Drives the upper plate by a measured travel instead of the constant
+       * speed: the approach @p approach [m] at the increasing @p times [s]
+       * (from 0), linear in between.  The compression ends where the
+       * approach is largest, the hold where the plate starts back for good
+       * (the last time within 0.5 % of the largest approach), the run at
+       * the last time; Plate speed becomes the mean speed of the
+       * compression.
+       */
+      void
+      follow_measured_travel(const std::vector<double> &times,
+                             const std::vector<double> &approach);
+
       double  plate_speed      = 3e-6;
       double  compression_time = 36;
       double  hold_time        = 60;
@@ -86,6 +99,10 @@ namespace Spheroid
       {
         return compression_time + hold_time;
       }
+
+      /// The measured travel (follow_measured_travel); empty: constant
+      /// speed.
+      std::vector<double> travel_times, travel_approach;
     };
   } // namespace Loading
 } // namespace Spheroid

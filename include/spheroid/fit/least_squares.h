@@ -1,0 +1,63 @@
+#ifndef spheroid_fit_least_squares_h
+#define spheroid_fit_least_squares_h
+
+#include <functional>
+#include <string>
+#include <vector>
+
+namespace Spheroid
+{
+  namespace Fit
+  {
+    /// Residual vectors for a batch of parameter vectors, in the batch's
+    /// order; an empty vector marks a run that failed.  The batch lets the
+    /// caller compute its runs concurrently.
+    using BatchEvaluator = std::function<std::vector<std::vector<double>>(
+      const std::vector<std::vector<double>> &)>;
+
+    /// A bounded nonlinear least-squares problem: minimise the sum of the
+    /// squared residuals (already divided by their noise levels).
+    struct LeastSquaresProblem
+    {
+      std::vector<std::string> names;
+      std::vector<double>      start, lower, upper;
+      unsigned int             n_residuals    = 0;
+      unsigned int             max_iterations = 50;
+      BatchEvaluator           evaluate;
+      /// Receives one line per iteration.
+      std::function<void(const std::string &)> report;
+    };
+
+    /// The optimum and what the Jacobian there says about it.
+    struct LeastSquaresResult
+    {
+      std::vector<double> values;
+      /// Standard errors scaled by the residual variance; +inf where the
+      /// data do not determine the parameter (a singular Jacobian).
+      std::vector<double>              standard_errors;
+      std::vector<double>              lower_95, upper_95;
+      std::vector<std::vector<double>> correlation;
+      bool                             identifiable = true;
+      std::vector<bool>                at_bound;
+      double                           sum_of_squares    = 0;
+      double                           residual_variance = 0;
+      unsigned int                     iterations        = 0;
+      unsigned int                     forward_runs      = 0;
+      bool                             converged         = false;
+      std::string                      termination;
+    };
+
+    /**
+     * Solves @p problem with Ceres' trust-region Levenberg-Marquardt method
+     * within the bounds, the parameters scaled by their starting values,
+     * the Jacobian by central differences (one-sided at a bound).  The
+     * covariance is s^2 (J^T J)^-1 at the optimum with s^2 the residual
+     * variance, sum of squares / (n - p); the 95 % intervals take Student's
+     * t with n - p degrees of freedom.
+     */
+    LeastSquaresResult
+    solve_least_squares(const LeastSquaresProblem &problem);
+  } // namespace Fit
+} // namespace Spheroid
+
+#endif

@@ -1,0 +1,604 @@
+#include <deal.II/base/exceptions.h>
+#include <deal.II/base/timer.h>
+#include <deal.II/base/utilities.h>
+
+#include <spheroid/core/simulator.h>
+#include <spheroid/fit/curve_fit.h>
+
+#include <algorithm>
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <iomanip>
+#include <iostream>
+#include <sstream>
+
+namespace Spheroid
+{
+  namespace Fit
+  {
+    using namespace dealii;
+
+    bool
+    is_fit(ParameterHandler &prm)
+    {
+      prm.enter_subsection("Fit");
+      const bool fit = !Utilities::trim(prm.get("Measured data")).empty();
+      prm.leave_subsection();
+      return fit;
+    }
+
+
+
+    double
+    estimate_noise(const std::vector<double> &times,
+                   const std::vector<double> &values)
+    {
+      std::vector<double> distances;
+      for (unsigned int i = 1; i + 1 < values.size(); ++i)
+        {
+          const double w = (times[i] - times[i - 1]) / (times[i + 1] - times[i - 1]);
+          distances.push_back(
+            std::abs(values[i] - ((1 - w) * values[i - 1] + w * values[i + 1])));
+        }
+      std::nth_element(distances.begin(),
+                       distances.begin() + distances.size() / 2,
+                       distances.end());
+      // For white noise of deviation s on evenly spaced points the distance
+      // has deviation s sqrt(3/2), and the median of |N(0, 1)| is 0.6745.
+      return distances[distances.size() / 2] / (0.6745 * std::sqrt(1.5));
+    }
+
+
+
+    namespace
+    {
+      /// The bounds of a fitted entry around its starting value.
+      std::pair<double, double>
+      bounds(const std::string &name, const double start)
+      {
+        if (name == "Alpha")
+          return {1e-3, 1.};
+        if (name == "Beta")
+          return {0., 0.99};
+        return {1e-3 * start, 1e3 * start};
+      }
+
+      std::string
+      exact(const double value)
+      {
+        std::ostringstream text;
+        text << std::setprecision(17) << value;
+        return text.str();
+      }
+
+      /// Sets @p entry of subsection @p section (empty: top level).
+      void
+      set_entry(ParameterHandler  &prm,
+                const std::string &section,
+                const std::string &entry,
+                const std::string &value)
+      {
+        if (!section.empty())
+          prm.enter_subsection(section);
+        prm.set(entry, value);
+        if (!section.empty())
+          prm.leave_subsection();
+      }
+
+      std::string
+      get_entry(ParameterHandler  &prm,
+                const std::string &section,
+                const std::string &entry)
+      {
+        if (!section.empty())
+          prm.enter_subsection(section);
+        const std::string value = prm.get(entry);
+        if (!section.empty())
+          prm.leave_subsection();
+        return value;
+      }
+
+      /// Linear interpolation of the curve (@p t, @p y) at @p time.
+      double
+      interpolate(const std::vector<double> &t,
+                  const std::vector<double> &y,
+                  const double               time)
+      {
+        if (time <= t.front())
+          return y.front();
+        if (time >= t.back())
+          return y.back();
+        const std::size_t i =
+          std::upper_bound(t.begin(), t.end(), time) - t.begin();
+        const double w = (time - t[i - 1]) / (t[i] - t[i - 1]);
+        return (1 - w) * y[i - 1] + w * y[i];
+      }
+
+      /// The model's force and height at the measured times.
+      struct ModelCurve
+      {
+        std::vector<double> force, height;
+      };
+
+
+
+      /**
+       * Forward runs of the scene with other values of the fitted
+       * entries.  The ranks form groups of Ranks per forward run; the runs
+       * of a batch are dealt to the groups in turn, and every rank gets
+       * every run's result.
+       */
+      template <int dim>
+      class ForwardRuns
+      {
+      public:
+        ForwardRuns(ParameterHandler         &prm,
+                    const FitParameters      &fit,
+                    const MeasuredCurve      &curve,
+                    const RunOptions         &options,
+                    const MPI_Comm            mpi_communicator)
+          : prm(prm)
+          , fit(fit)
+          , curve(curve)
+          , options(options)
+          , world(mpi_communicator)
+        {
+          const unsigned int n_ranks = Utilities::MPI::n_mpi_processes(world);
+          const unsigned int rank    = Utilities::MPI::this_mpi_process(world);
+          const unsigned int size    = std::min(fit.ranks_per_run, n_ranks);
+          n_groups                   = n_ranks / size;
+          group                      = std::min(rank / size, n_groups - 1);
+          MPI_Comm_split(world, group, rank, &group_communicator);
+          directory = get_entry(prm, "", "Output directory") +
+                      "/fit-runs/group-" + std::to_string(group);
+        }
+
+        ~ForwardRuns()
+        {
+          MPI_Comm_free(&group_communicator);
+        }
+
+        unsigned int
+        groups() const
+        {
+          return n_groups;
+        }
+
+        /// The model curves for each parameter vector of @p batch; an empty
+        /// force curve marks a run that failed.
+        std::vector<ModelCurve>
+        compute(const std::vector<std::vector<double>> &batch)
+        {
+          const unsigned int  n = curve.time.size();
+          std::vector<double> values(batch.size() * 2 * n, 0.);
+          std::vector<double> succeeded(batch.size(), 0.);
+          const bool          group_root =
+            (Utilities::MPI::this_mpi_process(group_communicator) == 0);
+          for (unsigned int j = group; j < batch.size(); j += n_groups)
+            {
+              ModelCurve model;
+              if (run(batch[j], group_communicator, directory, model) &&
+                  group_root)
+                {
+                  succeeded[j] = 1;
+                  std::copy(model.force.begin(),
+                            model.force.end(),
+                            values.begin() + 2 * j * n);
+                  std::copy(model.height.begin(),
+                            model.height.end(),
+                            values.begin() + (2 * j + 1) * n);
+                }
+            }
+          // Each entry has one contributor, so the sums are exact copies.
+          Utilities::MPI::sum(values, world, values);
+          Utilities::MPI::sum(succeeded, world, succeeded);
+          std::vector<ModelCurve> curves(batch.size());
+          for (unsigned int j = 0; j < batch.size(); ++j)
+            if (succeeded[j] > 0)
+              {
+                curves[j].force.assign(values.begin() + 2 * j * n,
+                                       values.begin() + (2 * j + 1) * n);
+                curves[j].height.assign(values.begin() + (2 * j + 1) * n,
+                                        values.begin() + (2 * j + 2) * n);
+              }
+          return curves;
+        }
+
+        /// One run with the fitted entries at @p values in @p output on
+        /// @p communicator; false if it failed.  With @p keep_output the
+        /// scene's own output settings stay (the final run), else fields,
+        /// checkpoints and the step lines are off.
+        bool
+        run(const std::vector<double> &values,
+            const MPI_Comm             communicator,
+            const std::string         &output,
+            ModelCurve                &model,
+            const bool                 keep_output = false)
+        {
+          for (unsigned int k = 0; k < values.size(); ++k)
+            set_entry(prm, "Material", fit.parameters[k], exact(values[k]));
+          const std::string user_output = get_entry(prm, "", "Output directory");
+          const std::string user_fields =
+            get_entry(prm, "Output", "Write fields");
+          const std::string user_checkpoints =
+            get_entry(prm, "Checkpointing", "Steps between checkpoints");
+          const std::string user_resume =
+            get_entry(prm, "", "Resume computation");
+          set_entry(prm, "", "Output directory", output);
+          set_entry(prm, "", "Resume computation", "false");
+          if (!keep_output)
+            {
+              set_entry(prm, "Output", "Write fields", "false");
+              set_entry(prm, "Checkpointing", "Steps between checkpoints", "0");
+            }
+          bool ok = true;
+          try
+            {
+              RunOptions quiet = options;
+              quiet.verbose    = keep_output && options.verbose;
+              Simulator<dim> simulator(prm, communicator, quiet);
+              simulator.run();
+              const IO::StatisticsTable &table = simulator.statistics_table();
+              const auto column = [&](const std::string &name) {
+                const std::vector<std::string> &names = table.column_names();
+                const std::size_t k =
+                  std::find(names.begin(), names.end(), name) - names.begin();
+                std::vector<double> values;
+                for (const std::vector<double> &row : table.finished_rows())
+                  values.push_back(row[k]);
+                return values;
+              };
+              const std::vector<double> t = column("time"),
+                                        force = column("force"),
+                                        height = column("height");
+              model.force.clear();
+              model.height.clear();
+              for (const double time : curve.time)
+                {
+                  model.force.push_back(interpolate(t, force, time));
+                  model.height.push_back(interpolate(t, height, time));
+                }
+            }
+          catch (const std::exception &)
+            {
+              ok = false;
+            }
+          set_entry(prm, "", "Output directory", user_output);
+          set_entry(prm, "", "Resume computation", user_resume);
+          set_entry(prm, "Output", "Write fields", user_fields);
+          set_entry(prm,
+                    "Checkpointing",
+                    "Steps between checkpoints",
+                    user_checkpoints);
+          return ok;
+        }
+
+      private:
+        ParameterHandler    &prm;
+        const FitParameters &fit;
+        const MeasuredCurve &curve;
+        const RunOptions     options;
+        const MPI_Comm       world;
+        MPI_Comm             group_communicator;
+        unsigned int         n_groups = 1, group = 0;
+        std::string          directory;
+      };
+
+
+
+      /// The weighted residuals of @p model against the measurement.
+      std::vector<double>
+      residuals(const ModelCurve    &model,
+                const MeasuredCurve &curve,
+                const FitReport     &report)
+      {
+        std::vector<double> r;
+        for (unsigned int i = 0; i < curve.time.size(); ++i)
+          r.push_back((model.force[i] - curve.force[i]) / report.force_noise);
+        if (report.with_height)
+          for (unsigned int i = 0; i < curve.time.size(); ++i)
+            r.push_back((model.height[i] - curve.height[i]) /
+                        report.height_noise);
+        return r;
+      }
+
+
+
+      /// Root mean square of @p model - @p measured and R^2 against the
+      /// measured mean.
+      std::pair<double, double>
+      goodness(const std::vector<double> &model,
+               const std::vector<double> &measured)
+      {
+        double mean = 0;
+        for (const double y : measured)
+          mean += y / measured.size();
+        double residual = 0, total = 0;
+        for (unsigned int i = 0; i < measured.size(); ++i)
+          {
+            residual += std::pow(model[i] - measured[i], 2);
+            total += std::pow(measured[i] - mean, 2);
+          }
+        return {std::sqrt(residual / measured.size()), 1 - residual / total};
+      }
+
+
+
+      void
+      write_report(const FitReport &report, const std::string &directory)
+      {
+        const LeastSquaresResult &result = report.result;
+        {
+          std::ofstream csv(directory + "/fit.csv");
+          csv << "parameter,value,standard_error,lower_95,upper_95\n"
+              << std::setprecision(12);
+          for (unsigned int k = 0; k < report.names.size(); ++k)
+            csv << report.names[k] << "," << result.values[k] << ","
+                << result.standard_errors[k] << "," << result.lower_95[k]
+                << "," << result.upper_95[k] << "\n";
+          AssertThrow(csv, ExcMessage("Cannot write " + directory + "/fit.csv."));
+        }
+        {
+          std::ofstream curve_file(directory + "/fit-curve.csv");
+          curve_file << "time,measured_force,fitted_force"
+                     << (report.with_height ?
+                           ",measured_height,fitted_height" :
+                           "")
+                     << "\n"
+                     << std::setprecision(12);
+          for (unsigned int i = 0; i < report.curve.time.size(); ++i)
+            {
+              curve_file << report.curve.time[i] << "," << report.curve.force[i]
+                         << "," << report.fitted_force[i];
+              if (report.with_height)
+                curve_file << "," << report.curve.height[i] << ","
+                           << report.fitted_height[i];
+              curve_file << "\n";
+            }
+        }
+
+        std::ostringstream text;
+        text << std::setprecision(4);
+        text << "Fit of " << report.names.size() << " parameter(s) to "
+             << report.curve.filename << " ("
+             << report.curve.time.size() << " points"
+             << (report.with_height ? ", force and height" : ", force")
+             << ")\n\n";
+        text << std::left << std::setw(18) << "parameter" << std::setw(14)
+             << "value" << std::setw(14) << "std. error" << "95 % interval\n";
+        for (unsigned int k = 0; k < report.names.size(); ++k)
+          {
+            text << std::setw(18) << report.names[k] << std::setw(14)
+                 << result.values[k] << std::setw(14)
+                 << result.standard_errors[k] << "[" << result.lower_95[k]
+                 << ", " << result.upper_95[k] << "]"
+                 << (result.at_bound[k] ? "  at its bound" : "") << "\n";
+          }
+        if (!result.identifiable)
+          text << "\nThe data do not determine the parameters: the Jacobian "
+                  "at the optimum is singular, so some combination of them "
+                  "leaves the curve unchanged (see doc/fitting.md).\n";
+        else
+          {
+            text << "\nCorrelation of the estimates:\n";
+            for (unsigned int i = 0; i < report.names.size(); ++i)
+              {
+                text << "  " << std::setw(18) << report.names[i];
+                for (unsigned int j = 0; j < report.names.size(); ++j)
+                  text << std::right << std::setw(8) << std::fixed
+                       << std::setprecision(3) << result.correlation[i][j]
+                       << std::left;
+                text << "\n";
+              }
+            text << std::defaultfloat << std::setprecision(4);
+          }
+
+        const auto [force_rms, force_r2] =
+          goodness(report.fitted_force, report.curve.force);
+        const double peak =
+          *std::max_element(report.curve.force.begin(), report.curve.force.end());
+        text << "\nGoodness of fit:\n"
+             << "  force:  residual RMS " << 1e6 * force_rms << " uN ("
+             << 100 * force_rms / peak << " % of the peak "
+             << 1e6 * peak << " uN), R^2 = " << std::setprecision(6)
+             << force_r2 << std::setprecision(4) << "\n";
+        if (report.with_height)
+          {
+            const auto [height_rms, height_r2] =
+              goodness(report.fitted_height, report.curve.height);
+            text << "  height: residual RMS " << 1e6 * height_rms
+                 << " um, R^2 = " << std::setprecision(6) << height_r2
+                 << std::setprecision(4) << "\n";
+          }
+        text << "  noise: force " << 1e6 * report.force_noise << " uN"
+             << (report.force_noise_estimated ? " (estimated from the data)" :
+                                                " (given)");
+        if (report.with_height)
+          text << ", height " << 1e6 * report.height_noise << " um"
+               << (report.height_noise_estimated ?
+                     " (estimated from the data)" :
+                     " (given)");
+        text << "\n  residual variance of the weighted residuals "
+             << result.residual_variance
+             << " (near 1 if the model explains the data to its noise)\n";
+        text << "\nLevenberg-Marquardt: " << result.iterations
+             << " iterations, " << result.forward_runs
+             << " forward runs in groups of " << report.n_groups
+             << " at a time, " << report.wall_time << " s; "
+             << (result.converged ? "converged" : "not converged") << ": "
+             << result.termination << "\n";
+
+        std::ofstream txt(directory + "/fit.txt");
+        txt << text.str();
+        std::cout << "\n" << text.str();
+      }
+    } // namespace
+
+
+
+    void
+    validate_fit(ParameterHandler &prm)
+    {
+      FitParameters fit;
+      fit.parse_parameters(prm);
+      if (!fit.active())
+        return;
+      const MeasuredCurve curve = read_measured_curve(fit.measured_data);
+      AssertThrow(!fit.fit_height || curve.has_height(),
+                  ExcMessage("Fit/Fit height = true, but Measured data " +
+                             fit.measured_data + " has no height column."));
+    }
+
+
+
+    template <int dim>
+    FitReport
+    run_fit(ParameterHandler &prm, const MPI_Comm mpi_communicator)
+    {
+      Timer         wall_clock;
+      FitParameters fit;
+      fit.parse_parameters(prm);
+      validate_fit(prm);
+      const bool root = (Utilities::MPI::this_mpi_process(mpi_communicator) == 0);
+
+      FitReport report;
+      report.names       = fit.parameters;
+      report.curve       = read_measured_curve(fit.measured_data);
+      report.with_height = fit.fit_height;
+      const MeasuredCurve &curve = report.curve;
+
+      RunOptions options;
+      if (curve.format == DataFormat::microsquisher)
+        {
+          options.travel_times    = curve.time;
+          options.travel_approach = curve.plate_travel;
+        }
+      else
+        {
+          const double end_time = std::stod(get_entry(prm, "Loading", "End time"));
+          AssertThrow(curve.time.back() <= end_time * (1 + 1e-9),
+                      ExcMessage("Measured data: the curve goes on to t = " +
+                                 std::to_string(curve.time.back()) +
+                                 " s, beyond Loading/End time = " +
+                                 std::to_string(end_time) +
+                                 " s; extend the End time or cut the data."));
+        }
+
+      report.force_noise_estimated = (fit.force_noise == 0);
+      report.force_noise =
+        report.force_noise_estimated ? estimate_noise(curve.time, curve.force) :
+                                       fit.force_noise;
+      if (report.with_height)
+        {
+          report.height_noise_estimated = (fit.height_noise == 0);
+          report.height_noise           = report.height_noise_estimated ?
+                                            estimate_noise(curve.time, curve.height) :
+                                            fit.height_noise;
+        }
+      // Noise-free data (a computed curve) have no scatter to estimate;
+      // a floor keeps the weights finite without changing the optimum.
+      const double peak_force =
+        *std::max_element(curve.force.begin(), curve.force.end());
+      report.force_noise = std::max(report.force_noise, 1e-9 * std::abs(peak_force));
+      if (report.with_height)
+        report.height_noise =
+          std::max(report.height_noise, 1e-9 * curve.height.front());
+
+      ForwardRuns<dim> runs(prm, fit, curve, options, mpi_communicator);
+      report.n_groups = runs.groups();
+
+      LeastSquaresProblem problem;
+      problem.names          = fit.parameters;
+      problem.max_iterations = fit.max_iterations;
+      problem.n_residuals    = curve.time.size() * (report.with_height ? 2 : 1);
+      for (const std::string &name : fit.parameters)
+        {
+          const double start = std::stod(get_entry(prm, "Material", name));
+          const auto [lower, upper] = bounds(name, start);
+          AssertThrow(start >= lower && start <= upper,
+                      ExcMessage("Fit/Parameters: the starting value " +
+                                 name + " = " + exact(start) +
+                                 " lies outside the fit's bounds [" +
+                                 exact(lower) + ", " + exact(upper) + "]."));
+          problem.start.push_back(start);
+          problem.lower.push_back(lower);
+          problem.upper.push_back(upper);
+        }
+      problem.evaluate = [&](const std::vector<std::vector<double>> &batch) {
+        const std::vector<ModelCurve> models = runs.compute(batch);
+        std::vector<std::vector<double>> r(batch.size());
+        for (unsigned int j = 0; j < batch.size(); ++j)
+          if (!models[j].force.empty())
+            r[j] = residuals(models[j], curve, report);
+        return r;
+      };
+      problem.report = [&](const std::string &line) {
+        if (root)
+          std::cout << line << std::endl;
+      };
+
+      // The scene's own errors (an entry out of range, plates that would
+      // cross) end the fit at once, with the entry named.
+      set_entry(prm, "", "Resume computation", "false");
+      {
+        RunOptions check = options;
+        check.verbose    = false;
+        Simulator<dim> scene(prm, mpi_communicator, check);
+      }
+
+      std::string names;
+      for (const std::string &name : fit.parameters)
+        names += (names.empty() ? "" : ", ") + name;
+      if (root)
+        std::cout << "Fitting " << names
+                  << " to " << fit.measured_data << ": "
+                  << curve.time.size() << " points, force noise "
+                  << 1e6 * report.force_noise << " uN"
+                  << (report.force_noise_estimated ? " (estimated)" : "")
+                  << "; " << report.n_groups
+                  << " forward run(s) at a time" << std::endl;
+      {
+        // The starting point must run: a failure there is the scene's, not
+        // the optimiser's.
+        const std::vector<ModelCurve> start = runs.compute({problem.start});
+        AssertThrow(!start[0].force.empty(),
+                    ExcMessage("Fit: the forward run at the starting values "
+                               "failed; run the scene without subsection "
+                               "Fit to see why."));
+      }
+      report.result = solve_least_squares(problem);
+      report.result.forward_runs += 1;
+
+      // The scene once more with the fitted values and its own output.
+      ModelCurve fitted;
+      AssertThrow(runs.run(report.result.values,
+                           mpi_communicator,
+                           get_entry(prm, "", "Output directory"),
+                           fitted,
+                           true),
+                  ExcMessage("Fit: the forward run with the fitted values "
+                             "failed."));
+      report.result.forward_runs += 1;
+      for (unsigned int k = 0; k < fit.parameters.size(); ++k)
+        set_entry(prm, "Material", fit.parameters[k],
+                  exact(report.result.values[k]));
+      report.fitted_force  = fitted.force;
+      report.fitted_height = fitted.height;
+      report.wall_time     = wall_clock.wall_time();
+      if (root)
+        write_report(report, get_entry(prm, "", "Output directory"));
+      if (root)
+        std::filesystem::remove_all(get_entry(prm, "", "Output directory") +
+                                    "/fit-runs");
+      return report;
+    }
+
+
+
+    template FitReport
+    run_fit<2>(ParameterHandler &, const MPI_Comm);
+    template FitReport
+    run_fit<3>(ParameterHandler &, const MPI_Comm);
+  } // namespace Fit
+} // namespace Spheroid

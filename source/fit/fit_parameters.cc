@@ -1,0 +1,121 @@
+#include <deal.II/base/exceptions.h>
+#include <deal.II/base/utilities.h>
+
+#include <spheroid/fit/fit_parameters.h>
+
+#include <algorithm>
+
+namespace Spheroid
+{
+  namespace Fit
+  {
+    const std::vector<std::string> &
+    fittable_entries()
+    {
+      static const std::vector<std::string> entries = {"Young's modulus",
+                                                       "Alpha",
+                                                       "Relaxation time",
+                                                       "Beta"};
+      return entries;
+    }
+
+
+
+    void
+    FitParameters::declare_parameters(dealii::ParameterHandler &prm)
+    {
+      using namespace dealii::Patterns;
+      prm.enter_subsection("Fit");
+      prm.declare_entry(
+        "Measured data",
+        "",
+        Anything(),
+        "A CSV file of the measured curve; set, it makes the run a fit of "
+        "the Parameters to it.  Either the columns of statistics.csv "
+        "(time [s], force [N], optionally height [m]; the plates follow "
+        "subsection Loading) or a CellScale Microsquisher export (Time "
+        "(ms), Force (uN), Tip Displacement (um), Current Size (um); the "
+        "upper plate follows the measured tip travel from the first row, "
+        "taken as first contact).");
+      prm.declare_entry(
+        "Parameters",
+        "Young's modulus, Alpha, Relaxation time",
+        List(Selection("Young's modulus|Alpha|Relaxation time|Beta")),
+        "The Material entries to fit, comma separated (Beta for the "
+        "fluid only); their values in subsection Material are the starting "
+        "point.");
+      prm.declare_entry("Fit height",
+                        "false",
+                        Bool(),
+                        "Also fit the height curve (the data need a height "
+                        "column), each curve weighted by its noise level.");
+      prm.declare_entry("Force noise",
+                        "0",
+                        Double(0),
+                        "Standard deviation of the force measurement [N]; "
+                        "0: estimated from the scatter of the data about a "
+                        "local straight line.");
+      prm.declare_entry("Height noise",
+                        "0",
+                        Double(0),
+                        "Standard deviation of the height measurement [m]; "
+                        "0: estimated from the data like the force's.");
+      prm.declare_entry("Maximum iterations",
+                        "50",
+                        Integer(1),
+                        "Iterations of the Levenberg-Marquardt method.");
+      prm.declare_entry(
+        "Ranks per forward run",
+        "1",
+        Integer(1),
+        "MPI ranks that compute one forward run together; with more ranks "
+        "the runs of one Jacobian (one per parameter and direction) are "
+        "computed concurrently, in groups of this size.");
+      prm.leave_subsection();
+    }
+
+
+
+    void
+    FitParameters::parse_parameters(dealii::ParameterHandler &prm)
+    {
+      const bool is_fluid = (prm.get("Model") == "fluid");
+      prm.enter_subsection("Fit");
+      measured_data = dealii::Utilities::trim(prm.get("Measured data"));
+      parameters =
+        dealii::Utilities::split_string_list(prm.get("Parameters"), ',');
+      fit_height     = prm.get_bool("Fit height");
+      force_noise    = prm.get_double("Force noise");
+      height_noise   = prm.get_double("Height noise");
+      max_iterations = prm.get_integer("Maximum iterations");
+      ranks_per_run  = prm.get_integer("Ranks per forward run");
+      prm.leave_subsection();
+      if (!active())
+        return;
+
+      AssertThrow(!parameters.empty(),
+                  dealii::ExcMessage("Fit/Parameters: name at least one "
+                                     "Material entry to fit."));
+      for (auto p = parameters.begin(); p != parameters.end(); ++p)
+        AssertThrow(std::find(p + 1, parameters.end(), *p) == parameters.end(),
+                    dealii::ExcMessage("Fit/Parameters: " + *p +
+                                       " is named twice."));
+      AssertThrow(is_fluid || std::find(parameters.begin(),
+                                        parameters.end(),
+                                        "Beta") == parameters.end(),
+                  dealii::ExcMessage("Fit/Parameters: Beta belongs to the "
+                                     "fluid model; the solid has no Beta."));
+      prm.enter_subsection("Material");
+      const bool prony = !dealii::Utilities::trim(prm.get("Prony series")).empty();
+      prm.leave_subsection();
+      for (const std::string name : {"Alpha", "Relaxation time"})
+        AssertThrow(!prony || std::find(parameters.begin(),
+                                        parameters.end(),
+                                        name) == parameters.end(),
+                    dealii::ExcMessage("Fit/Parameters: " + std::string(name) +
+                                       " has no effect with Material/Prony "
+                                       "series set; fit Young's modulus only "
+                                       "or clear the Prony series."));
+    }
+  } // namespace Fit
+} // namespace Spheroid

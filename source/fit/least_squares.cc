@@ -1,0 +1,282 @@
+#include <spheroid/fit/least_squares.h>
+
+#include <boost/math/distributions/students_t.hpp>
+
+#include <ceres/ceres.h>
+#include <ceres/covariance.h>
+
+#include <cmath>
+#include <iomanip>
+#include <limits>
+#include <sstream>
+#include <stdexcept>
+
+namespace Spheroid
+{
+  namespace Fit
+  {
+    namespace
+    {
+      /**
+       * The residuals as a Ceres cost of one parameter block, the
+       * parameters scaled (y = x / scale) so that the trust region and the
+       * difference steps see numbers of order one.  The last Jacobian is
+       * kept: Ceres asks for it again at the optimum for the covariance.
+       */
+      class CurveCost : public ceres::CostFunction
+      {
+      public:
+        CurveCost(const LeastSquaresProblem &problem,
+                  const std::vector<double> &scale)
+          : problem(problem)
+          , scale(scale)
+        {
+          set_num_residuals(problem.n_residuals);
+          mutable_parameter_block_sizes()->push_back(scale.size());
+        }
+
+        bool
+        Evaluate(double const *const *parameters,
+                 double              *residuals,
+                 double             **jacobians) const override
+        {
+          const unsigned int  p = scale.size();
+          const unsigned int  n = problem.n_residuals;
+          std::vector<double> y(parameters[0], parameters[0] + p);
+          const bool          want_jacobian = jacobians && jacobians[0];
+          if (want_jacobian && y == cached_point)
+            {
+              std::copy(cached_residuals.begin(),
+                        cached_residuals.end(),
+                        residuals);
+              std::copy(cached_jacobian.begin(),
+                        cached_jacobian.end(),
+                        jacobians[0]);
+              return true;
+            }
+
+          // The batch: the point, then for each parameter the points a
+          // step above and below it that the bounds allow.
+          std::vector<std::vector<double>> batch{physical(y)};
+          std::vector<double>              step(p);
+          std::vector<int>                 above(p, -1), below(p, -1);
+          if (want_jacobian)
+            for (unsigned int k = 0; k < p; ++k)
+              {
+                step[k] = relative_step * std::max(std::abs(y[k]), 1e-2);
+                std::vector<double> shifted = y;
+                if (y[k] + step[k] <= problem.upper[k] / scale[k])
+                  {
+                    shifted[k] = y[k] + step[k];
+                    above[k]   = batch.size();
+                    batch.push_back(physical(shifted));
+                  }
+                if (y[k] - step[k] >= problem.lower[k] / scale[k])
+                  {
+                    shifted[k] = y[k] - step[k];
+                    below[k]   = batch.size();
+                    batch.push_back(physical(shifted));
+                  }
+              }
+          const std::vector<std::vector<double>> results =
+            problem.evaluate(batch);
+          forward_runs += batch.size();
+          if (results[0].size() != n)
+            return false;
+          std::copy(results[0].begin(), results[0].end(), residuals);
+          if (!want_jacobian)
+            return true;
+
+          double *J = jacobians[0];
+          for (unsigned int k = 0; k < p; ++k)
+            {
+              const bool up   = above[k] >= 0 && results[above[k]].size() == n;
+              const bool down = below[k] >= 0 && results[below[k]].size() == n;
+              if (!up && !down)
+                return false;
+              const std::vector<double> &plus =
+                up ? results[above[k]] : results[0];
+              const std::vector<double> &minus =
+                down ? results[below[k]] : results[0];
+              const double width = (up ? step[k] : 0) + (down ? step[k] : 0);
+              for (unsigned int i = 0; i < n; ++i)
+                J[i * p + k] = (plus[i] - minus[i]) / width;
+            }
+          cached_point = y;
+          cached_residuals.assign(residuals, residuals + n);
+          cached_jacobian.assign(J, J + n * p);
+          return true;
+        }
+
+        std::vector<double>
+        physical(const std::vector<double> &y) const
+        {
+          std::vector<double> x(y.size());
+          for (unsigned int k = 0; k < y.size(); ++k)
+            x[k] = y[k] * scale[k];
+          return x;
+        }
+
+        mutable unsigned int forward_runs = 0;
+
+      private:
+        /// Central differences of this relative step balance the truncation
+        /// error (step^2) against the forward runs' own tolerance (1e-8
+        /// relative, divided by the step).
+        static constexpr double relative_step = 1e-4;
+
+        const LeastSquaresProblem &problem;
+        const std::vector<double>  scale;
+
+        mutable std::vector<double> cached_point, cached_residuals,
+          cached_jacobian;
+      };
+
+
+
+      /// One line per iteration: cost and the parameters.
+      class ProgressReport : public ceres::IterationCallback
+      {
+      public:
+        ProgressReport(const LeastSquaresProblem &problem,
+                       const std::vector<double> &y,
+                       const CurveCost           &cost)
+          : problem(problem)
+          , y(y)
+          , cost(cost)
+        {}
+
+        ceres::CallbackReturnType
+        operator()(const ceres::IterationSummary &summary) override
+        {
+          if (problem.report)
+            {
+              std::ostringstream line;
+              line << "fit iteration " << std::setw(3) << summary.iteration
+                   << "  sum of squares " << std::setprecision(6)
+                   << 2 * summary.cost << " ";
+              const std::vector<double> x = cost.physical(y);
+              for (unsigned int k = 0; k < x.size(); ++k)
+                line << " " << problem.names[k] << " = "
+                     << std::setprecision(6) << x[k];
+              line << (summary.step_is_successful ? "" : "  (step rejected)");
+              problem.report(line.str());
+            }
+          return ceres::SOLVER_CONTINUE;
+        }
+
+      private:
+        const LeastSquaresProblem &problem;
+        const std::vector<double> &y;
+        const CurveCost           &cost;
+      };
+    } // namespace
+
+
+
+    LeastSquaresResult
+    solve_least_squares(const LeastSquaresProblem &problem)
+    {
+      const unsigned int p = problem.start.size();
+      const unsigned int n = problem.n_residuals;
+      if (n <= p)
+        throw std::invalid_argument(
+          "a fit of " + std::to_string(p) + " parameters needs more than " +
+          std::to_string(p) + " residuals");
+
+      std::vector<double> scale(p), y(p, 1.);
+      for (unsigned int k = 0; k < p; ++k)
+        {
+          scale[k] = (problem.start[k] != 0 ? std::abs(problem.start[k]) : 1);
+          y[k]     = problem.start[k] / scale[k];
+        }
+
+      // Ceres owns the cost function and deletes it with the problem.
+      auto           *cost = new CurveCost(problem, scale);
+      ceres::Problem  ceres_problem;
+      ceres_problem.AddResidualBlock(cost, nullptr, y.data());
+      for (unsigned int k = 0; k < p; ++k)
+        {
+          ceres_problem.SetParameterLowerBound(y.data(),
+                                               k,
+                                               problem.lower[k] / scale[k]);
+          ceres_problem.SetParameterUpperBound(y.data(),
+                                               k,
+                                               problem.upper[k] / scale[k]);
+        }
+
+      ProgressReport         progress(problem, y, *cost);
+      ceres::Solver::Options options;
+      options.trust_region_strategy_type   = ceres::LEVENBERG_MARQUARDT;
+      options.linear_solver_type           = ceres::DENSE_QR;
+      options.max_num_iterations           = problem.max_iterations;
+      options.function_tolerance           = 1e-10;
+      options.parameter_tolerance          = 1e-8;
+      options.gradient_tolerance           = 1e-12;
+      options.num_threads                  = 1;
+      options.logging_type                 = ceres::SILENT;
+      options.update_state_every_iteration = true;
+      options.callbacks.push_back(&progress);
+      ceres::Solver::Summary summary;
+      ceres::Solve(options, &ceres_problem, &summary);
+
+      LeastSquaresResult result;
+      result.values      = cost->physical(y);
+      result.iterations  = summary.iterations.size() - 1;
+      result.converged   = (summary.termination_type == ceres::CONVERGENCE);
+      result.termination = summary.message;
+      result.sum_of_squares    = 2 * summary.final_cost;
+      result.residual_variance = result.sum_of_squares / (n - p);
+      result.at_bound.resize(p);
+      for (unsigned int k = 0; k < p; ++k)
+        result.at_bound[k] =
+          std::abs(result.values[k] - problem.lower[k]) <=
+            1e-6 * scale[k] ||
+          std::abs(result.values[k] - problem.upper[k]) <= 1e-6 * scale[k];
+
+      // (J^T J)^-1 of the scaled parameters; DENSE_SVD refuses a Jacobian
+      // whose reciprocal condition number is below 1e-14 instead of
+      // inverting it.
+      ceres::Covariance::Options covariance_options;
+      covariance_options.algorithm_type = ceres::DENSE_SVD;
+      covariance_options.num_threads    = 1;
+      ceres::Covariance   covariance(covariance_options);
+      std::vector<double> block(p * p);
+      result.identifiable =
+        covariance.Compute({std::make_pair(y.data(), y.data())},
+                           &ceres_problem) &&
+        covariance.GetCovarianceBlock(y.data(), y.data(), block.data());
+      result.forward_runs = cost->forward_runs;
+
+      const double t_quantile =
+        boost::math::quantile(boost::math::complement(
+          boost::math::students_t_distribution<double>(n - p), 0.025));
+      const double infinity = std::numeric_limits<double>::infinity();
+      result.standard_errors.assign(p, infinity);
+      result.correlation.assign(p, std::vector<double>(p, 0.));
+      for (unsigned int i = 0; i < p; ++i)
+        {
+          if (result.identifiable)
+            result.standard_errors[i] =
+              scale[i] * std::sqrt(result.residual_variance * block[i * p + i]);
+          for (unsigned int j = 0; j < p; ++j)
+            result.correlation[i][j] =
+              result.identifiable ?
+                block[i * p + j] /
+                  std::sqrt(block[i * p + i] * block[j * p + j]) :
+                (i == j ? 1. : 0.);
+        }
+      for (unsigned int k = 0; k < p; ++k)
+        {
+          const double half_width = t_quantile * result.standard_errors[k];
+          result.lower_95.push_back(
+            result.identifiable ? result.values[k] - half_width :
+                                  problem.lower[k]);
+          result.upper_95.push_back(
+            result.identifiable ? result.values[k] + half_width :
+                                  problem.upper[k]);
+        }
+      return result;
+    }
+  } // namespace Fit
+} // namespace Spheroid
