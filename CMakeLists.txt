@@ -45,7 +45,11 @@ add_dependencies(spheroid_lib spheroid_version_info)
 target_include_directories(spheroid_lib PRIVATE ${CMAKE_BINARY_DIR}/generated)
 set_target_properties(spheroid_lib PROPERTIES OUTPUT_NAME spheroid)
 deal_ii_setup_target(spheroid_lib)
-target_link_libraries(spheroid_lib Ceres::ceres)
+# Ceres is private: no header of the library includes it, so a downstream
+# code needs neither its headers nor its package.  (deal_ii_setup_target
+# uses the plain signature of target_link_libraries, which admits no
+# PRIVATE; the LINK_LIBRARIES property is what PRIVATE sets.)
+set_property(TARGET spheroid_lib APPEND PROPERTY LINK_LIBRARIES Ceres::ceres)
 
 add_executable(spheroid app/spheroid.cc)
 target_link_libraries(spheroid spheroid_lib)

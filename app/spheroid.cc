@@ -151,9 +151,9 @@ namespace
     if (validate_only)
       {
         if (is_root)
-          std::cout << prm_file << ": valid (a fit, Model = "
-                    << prm.get("Model") << ", Dimension = " << dim << ")"
-                    << std::endl;
+          std::cout << prm_file
+                    << ": valid (a fit, Model = " << prm.get("Model")
+                    << ", Dimension = " << dim << ")" << std::endl;
         return;
       }
     const std::string       directory = prm.get("Output directory");

@@ -1,8 +1,15 @@
 # Runs spheroid on a broken PRM: it must exit non-zero and print exactly one
 # line on stderr that contains the text after "# expect: " in its first line
 # (or EXPECTED, when given).
+# The CSV files beside it (measured data of the fit cases) are copied into
+# the working directory, where the PRM names them.
 file(REMOVE_RECURSE ${WORKDIR})
 file(MAKE_DIRECTORY ${WORKDIR})
+get_filename_component(_prm_directory ${PRM} DIRECTORY)
+file(GLOB _data ${_prm_directory}/*.csv)
+if(_data)
+  file(COPY ${_data} DESTINATION ${WORKDIR})
+endif()
 if(DEFINED EXPECTED)
   set(_expected "${EXPECTED}")
 else()

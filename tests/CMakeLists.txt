@@ -6,7 +6,10 @@
 #                  its wall_time column); NAME.prm also runs on 2 ranks against
 #                  the same file
 #   bad_input/     NAME.prm whose first line says "# expect: TEXT": the run
-#                  must fail with one line on stderr that contains TEXT
+#                  must fail with one line on stderr that contains TEXT (the
+#                  .csv files beside them are the fit cases' measured data)
+#   checkpoint/, fit/, provenance/, report/, install/: Python or shell
+#                  drivers of whole runs
 
 set(TEST_LIBRARIES spheroid_lib)
 set(TEST_TIME_LIMIT 900)
@@ -50,6 +53,18 @@ foreach(_scene sphere_axisymmetric_sticking sphere_3d_octant
         ${CMAKE_CURRENT_BINARY_DIR}/checkpoint/${_scene}.mpirun=${_ranks})
     set_tests_properties(${_test} PROPERTIES TIMEOUT 900 PROCESSORS ${_ranks})
   endforeach()
+endforeach()
+
+# Fits: the program recovers the parameters of data it made itself (with
+# noise), from its own columns and from a Microsquisher export, with the
+# Jacobians' forward runs on one rank and in two concurrent groups.
+foreach(_ranks 1 2)
+  set(_test fit/synthetic_recovery.mpirun=${_ranks})
+  add_test(NAME ${_test}
+    COMMAND ${DEBIAN_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/fit/run_fit_test.py
+      $<TARGET_FILE:spheroid> ${DEAL_II_MPIEXEC} ${_ranks}
+      ${CMAKE_CURRENT_BINARY_DIR}/fit/synthetic_recovery.mpirun=${_ranks})
+  set_tests_properties(${_test} PROPERTIES TIMEOUT 600 PROCESSORS ${_ranks})
 endforeach()
 
 # What a run says about itself: --version, --help, --validate, log.txt,

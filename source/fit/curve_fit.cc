@@ -37,9 +37,10 @@ namespace Spheroid
       std::vector<double> distances;
       for (unsigned int i = 1; i + 1 < values.size(); ++i)
         {
-          const double w = (times[i] - times[i - 1]) / (times[i + 1] - times[i - 1]);
-          distances.push_back(
-            std::abs(values[i] - ((1 - w) * values[i - 1] + w * values[i + 1])));
+          const double w =
+            (times[i] - times[i - 1]) / (times[i + 1] - times[i - 1]);
+          distances.push_back(std::abs(
+            values[i] - ((1 - w) * values[i - 1] + w * values[i + 1])));
         }
       std::nth_element(distances.begin(),
                        distances.begin() + distances.size() / 2,
@@ -133,11 +134,11 @@ namespace Spheroid
       class ForwardRuns
       {
       public:
-        ForwardRuns(ParameterHandler         &prm,
-                    const FitParameters      &fit,
-                    const MeasuredCurve      &curve,
-                    const RunOptions         &options,
-                    const MPI_Comm            mpi_communicator)
+        ForwardRuns(ParameterHandler    &prm,
+                    const FitParameters &fit,
+                    const MeasuredCurve &curve,
+                    const RunOptions    &options,
+                    const MPI_Comm       mpi_communicator)
           : prm(prm)
           , fit(fit)
           , curve(curve)
@@ -218,7 +219,8 @@ namespace Spheroid
         {
           for (unsigned int k = 0; k < values.size(); ++k)
             set_entry(prm, "Material", fit.parameters[k], exact(values[k]));
-          const std::string user_output = get_entry(prm, "", "Output directory");
+          const std::string user_output =
+            get_entry(prm, "", "Output directory");
           const std::string user_fields =
             get_entry(prm, "Output", "Write fields");
           const std::string user_checkpoints =
@@ -239,18 +241,18 @@ namespace Spheroid
               quiet.verbose    = keep_output && options.verbose;
               Simulator<dim> simulator(prm, communicator, quiet);
               simulator.run();
-              const IO::StatisticsTable &table = simulator.statistics_table();
-              const auto column = [&](const std::string &name) {
+              const IO::StatisticsTable &table  = simulator.statistics_table();
+              const auto                 column = [&](const std::string &name) {
                 const std::vector<std::string> &names = table.column_names();
-                const std::size_t k =
+                const std::size_t               k =
                   std::find(names.begin(), names.end(), name) - names.begin();
                 std::vector<double> values;
                 for (const std::vector<double> &row : table.finished_rows())
                   values.push_back(row[k]);
                 return values;
               };
-              const std::vector<double> t = column("time"),
-                                        force = column("force"),
+              const std::vector<double> t      = column("time"),
+                                        force  = column("force"),
                                         height = column("height");
               model.force.clear();
               model.height.clear();
@@ -335,16 +337,16 @@ namespace Spheroid
               << std::setprecision(12);
           for (unsigned int k = 0; k < report.names.size(); ++k)
             csv << report.names[k] << "," << result.values[k] << ","
-                << result.standard_errors[k] << "," << result.lower_95[k]
-                << "," << result.upper_95[k] << "\n";
-          AssertThrow(csv, ExcMessage("Cannot write " + directory + "/fit.csv."));
+                << result.standard_errors[k] << "," << result.lower_95[k] << ","
+                << result.upper_95[k] << "\n";
+          AssertThrow(csv,
+                      ExcMessage("Cannot write " + directory + "/fit.csv."));
         }
         {
           std::ofstream curve_file(directory + "/fit-curve.csv");
           curve_file << "time,measured_force,fitted_force"
-                     << (report.with_height ?
-                           ",measured_height,fitted_height" :
-                           "")
+                     << (report.with_height ? ",measured_height,fitted_height" :
+                                              "")
                      << "\n"
                      << std::setprecision(12);
           for (unsigned int i = 0; i < report.curve.time.size(); ++i)
@@ -361,12 +363,13 @@ namespace Spheroid
         std::ostringstream text;
         text << std::setprecision(4);
         text << "Fit of " << report.names.size() << " parameter(s) to "
-             << report.curve.filename << " ("
-             << report.curve.time.size() << " points"
+             << report.curve.filename << " (" << report.curve.time.size()
+             << " points"
              << (report.with_height ? ", force and height" : ", force")
              << ")\n\n";
         text << std::left << std::setw(18) << "parameter" << std::setw(14)
-             << "value" << std::setw(14) << "std. error" << "95 % interval\n";
+             << "value" << std::setw(14) << "std. error"
+             << "95 % interval\n";
         for (unsigned int k = 0; k < report.names.size(); ++k)
           {
             text << std::setw(18) << report.names[k] << std::setw(14)
@@ -396,13 +399,13 @@ namespace Spheroid
 
         const auto [force_rms, force_r2] =
           goodness(report.fitted_force, report.curve.force);
-        const double peak =
-          *std::max_element(report.curve.force.begin(), report.curve.force.end());
+        const double peak = *std::max_element(report.curve.force.begin(),
+                                              report.curve.force.end());
         text << "\nGoodness of fit:\n"
              << "  force:  residual RMS " << 1e6 * force_rms << " uN ("
-             << 100 * force_rms / peak << " % of the peak "
-             << 1e6 * peak << " uN), R^2 = " << std::setprecision(6)
-             << force_r2 << std::setprecision(4) << "\n";
+             << 100 * force_rms / peak << " % of the peak " << 1e6 * peak
+             << " uN), R^2 = " << std::setprecision(6) << force_r2
+             << std::setprecision(4) << "\n";
         if (report.with_height)
           {
             const auto [height_rms, height_r2] =
@@ -446,7 +449,7 @@ namespace Spheroid
         return;
       const MeasuredCurve curve = read_measured_curve(fit.measured_data);
       AssertThrow(!fit.fit_height || curve.has_height(),
-                  ExcMessage("Fit/Fit height = true, but Measured data " +
+                  ExcMessage("Fit/Fit height = true, but Fit/Measured data " +
                              fit.measured_data + " has no height column."));
     }
 
@@ -460,12 +463,13 @@ namespace Spheroid
       FitParameters fit;
       fit.parse_parameters(prm);
       validate_fit(prm);
-      const bool root = (Utilities::MPI::this_mpi_process(mpi_communicator) == 0);
+      const bool root =
+        (Utilities::MPI::this_mpi_process(mpi_communicator) == 0);
 
       FitReport report;
-      report.names       = fit.parameters;
-      report.curve       = read_measured_curve(fit.measured_data);
-      report.with_height = fit.fit_height;
+      report.names               = fit.parameters;
+      report.curve               = read_measured_curve(fit.measured_data);
+      report.with_height         = fit.fit_height;
       const MeasuredCurve &curve = report.curve;
 
       RunOptions options;
@@ -476,18 +480,20 @@ namespace Spheroid
         }
       else
         {
-          const double end_time = std::stod(get_entry(prm, "Loading", "End time"));
+          const double end_time =
+            std::stod(get_entry(prm, "Loading", "End time"));
           AssertThrow(curve.time.back() <= end_time * (1 + 1e-9),
-                      ExcMessage("Measured data: the curve goes on to t = " +
-                                 std::to_string(curve.time.back()) +
-                                 " s, beyond Loading/End time = " +
-                                 std::to_string(end_time) +
-                                 " s; extend the End time or cut the data."));
+                      ExcMessage(
+                        "Fit/Measured data: the curve goes on to t = " +
+                        Utilities::to_string(curve.time.back()) +
+                        " s, beyond Loading/End time = " +
+                        Utilities::to_string(end_time) +
+                        " s; extend the End time or cut the data."));
         }
 
       report.force_noise_estimated = (fit.force_noise == 0);
-      report.force_noise =
-        report.force_noise_estimated ? estimate_noise(curve.time, curve.force) :
+      report.force_noise           = report.force_noise_estimated ?
+                                       estimate_noise(curve.time, curve.force) :
                                        fit.force_noise;
       if (report.with_height)
         {
@@ -500,7 +506,8 @@ namespace Spheroid
       // a floor keeps the weights finite without changing the optimum.
       const double peak_force =
         *std::max_element(curve.force.begin(), curve.force.end());
-      report.force_noise = std::max(report.force_noise, 1e-9 * std::abs(peak_force));
+      report.force_noise =
+        std::max(report.force_noise, 1e-9 * std::abs(peak_force));
       if (report.with_height)
         report.height_noise =
           std::max(report.height_noise, 1e-9 * curve.height.front());
@@ -517,8 +524,8 @@ namespace Spheroid
           const double start = std::stod(get_entry(prm, "Material", name));
           const auto [lower, upper] = bounds(name, start);
           AssertThrow(start >= lower && start <= upper,
-                      ExcMessage("Fit/Parameters: the starting value " +
-                                 name + " = " + exact(start) +
+                      ExcMessage("Fit/Parameters: the starting value " + name +
+                                 " = " + exact(start) +
                                  " lies outside the fit's bounds [" +
                                  exact(lower) + ", " + exact(upper) + "]."));
           problem.start.push_back(start);
@@ -526,7 +533,7 @@ namespace Spheroid
           problem.upper.push_back(upper);
         }
       problem.evaluate = [&](const std::vector<std::vector<double>> &batch) {
-        const std::vector<ModelCurve> models = runs.compute(batch);
+        const std::vector<ModelCurve>    models = runs.compute(batch);
         std::vector<std::vector<double>> r(batch.size());
         for (unsigned int j = 0; j < batch.size(); ++j)
           if (!models[j].force.empty())
@@ -551,13 +558,12 @@ namespace Spheroid
       for (const std::string &name : fit.parameters)
         names += (names.empty() ? "" : ", ") + name;
       if (root)
-        std::cout << "Fitting " << names
-                  << " to " << fit.measured_data << ": "
+        std::cout << "Fitting " << names << " to " << fit.measured_data << ": "
                   << curve.time.size() << " points, force noise "
                   << 1e6 * report.force_noise << " uN"
                   << (report.force_noise_estimated ? " (estimated)" : "")
-                  << "; " << report.n_groups
-                  << " forward run(s) at a time" << std::endl;
+                  << "; " << report.n_groups << " forward run(s) at a time"
+                  << std::endl;
       {
         // The starting point must run: a failure there is the scene's, not
         // the optimiser's.
@@ -581,7 +587,9 @@ namespace Spheroid
                              "failed."));
       report.result.forward_runs += 1;
       for (unsigned int k = 0; k < fit.parameters.size(); ++k)
-        set_entry(prm, "Material", fit.parameters[k],
+        set_entry(prm,
+                  "Material",
+                  fit.parameters[k],
                   exact(report.result.values[k]));
       report.fitted_force  = fitted.force;
       report.fitted_height = fitted.height;

@@ -100,18 +100,19 @@ namespace Spheroid
         AssertThrow(std::find(p + 1, parameters.end(), *p) == parameters.end(),
                     dealii::ExcMessage("Fit/Parameters: " + *p +
                                        " is named twice."));
-      AssertThrow(is_fluid || std::find(parameters.begin(),
-                                        parameters.end(),
-                                        "Beta") == parameters.end(),
+      AssertThrow(is_fluid ||
+                    std::find(parameters.begin(), parameters.end(), "Beta") ==
+                      parameters.end(),
                   dealii::ExcMessage("Fit/Parameters: Beta belongs to the "
                                      "fluid model; the solid has no Beta."));
       prm.enter_subsection("Material");
-      const bool prony = !dealii::Utilities::trim(prm.get("Prony series")).empty();
+      const bool prony =
+        !dealii::Utilities::trim(prm.get("Prony series")).empty();
       prm.leave_subsection();
       for (const std::string name : {"Alpha", "Relaxation time"})
-        AssertThrow(!prony || std::find(parameters.begin(),
-                                        parameters.end(),
-                                        name) == parameters.end(),
+        AssertThrow(!prony ||
+                      std::find(parameters.begin(), parameters.end(), name) ==
+                        parameters.end(),
                     dealii::ExcMessage("Fit/Parameters: " + std::string(name) +
                                        " has no effect with Material/Prony "
                                        "series set; fit Young's modulus only "

@@ -157,8 +157,8 @@ namespace Spheroid
                    << 2 * summary.cost << " ";
               const std::vector<double> x = cost.physical(y);
               for (unsigned int k = 0; k < x.size(); ++k)
-                line << " " << problem.names[k] << " = "
-                     << std::setprecision(6) << x[k];
+                line << " " << problem.names[k] << " = " << std::setprecision(6)
+                     << x[k];
               line << (summary.step_is_successful ? "" : "  (step rejected)");
               problem.report(line.str());
             }
@@ -180,9 +180,9 @@ namespace Spheroid
       const unsigned int p = problem.start.size();
       const unsigned int n = problem.n_residuals;
       if (n <= p)
-        throw std::invalid_argument(
-          "a fit of " + std::to_string(p) + " parameters needs more than " +
-          std::to_string(p) + " residuals");
+        throw std::invalid_argument("a fit of " + std::to_string(p) +
+                                    " parameters needs more than " +
+                                    std::to_string(p) + " residuals");
 
       std::vector<double> scale(p), y(p, 1.);
       for (unsigned int k = 0; k < p; ++k)
@@ -192,8 +192,8 @@ namespace Spheroid
         }
 
       // Ceres owns the cost function and deletes it with the problem.
-      auto           *cost = new CurveCost(problem, scale);
-      ceres::Problem  ceres_problem;
+      auto          *cost = new CurveCost(problem, scale);
+      ceres::Problem ceres_problem;
       ceres_problem.AddResidualBlock(cost, nullptr, y.data());
       for (unsigned int k = 0; k < p; ++k)
         {
@@ -221,17 +221,16 @@ namespace Spheroid
       ceres::Solve(options, &ceres_problem, &summary);
 
       LeastSquaresResult result;
-      result.values      = cost->physical(y);
-      result.iterations  = summary.iterations.size() - 1;
-      result.converged   = (summary.termination_type == ceres::CONVERGENCE);
-      result.termination = summary.message;
-      result.sum_of_squares    = 2 * summary.final_cost;
+      result.values         = cost->physical(y);
+      result.iterations     = summary.iterations.size() - 1;
+      result.converged      = (summary.termination_type == ceres::CONVERGENCE);
+      result.termination    = summary.message;
+      result.sum_of_squares = 2 * summary.final_cost;
       result.residual_variance = result.sum_of_squares / (n - p);
       result.at_bound.resize(p);
       for (unsigned int k = 0; k < p; ++k)
         result.at_bound[k] =
-          std::abs(result.values[k] - problem.lower[k]) <=
-            1e-6 * scale[k] ||
+          std::abs(result.values[k] - problem.lower[k]) <= 1e-6 * scale[k] ||
           std::abs(result.values[k] - problem.upper[k]) <= 1e-6 * scale[k];
 
       // (J^T J)^-1 of the scaled parameters; DENSE_SVD refuses a Jacobian
@@ -248,10 +247,9 @@ namespace Spheroid
         covariance.GetCovarianceBlock(y.data(), y.data(), block.data());
       result.forward_runs = cost->forward_runs;
 
-      const double t_quantile =
-        boost::math::quantile(boost::math::complement(
-          boost::math::students_t_distribution<double>(n - p), 0.025));
-      const double infinity = std::numeric_limits<double>::infinity();
+      const double t_quantile = boost::math::quantile(boost::math::complement(
+        boost::math::students_t_distribution<double>(n - p), 0.025));
+      const double infinity   = std::numeric_limits<double>::infinity();
       result.standard_errors.assign(p, infinity);
       result.correlation.assign(p, std::vector<double>(p, 0.));
       for (unsigned int i = 0; i < p; ++i)
@@ -269,12 +267,12 @@ namespace Spheroid
       for (unsigned int k = 0; k < p; ++k)
         {
           const double half_width = t_quantile * result.standard_errors[k];
-          result.lower_95.push_back(
-            result.identifiable ? result.values[k] - half_width :
-                                  problem.lower[k]);
-          result.upper_95.push_back(
-            result.identifiable ? result.values[k] + half_width :
-                                  problem.upper[k]);
+          result.lower_95.push_back(result.identifiable ?
+                                      result.values[k] - half_width :
+                                      problem.lower[k]);
+          result.upper_95.push_back(result.identifiable ?
+                                      result.values[k] + half_width :
+                                      problem.upper[k]);
         }
       return result;
     }

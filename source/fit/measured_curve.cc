@@ -48,7 +48,8 @@ namespace Spheroid
       std::optional<Layout>
       recognise_header(const std::vector<std::string> &fields)
       {
-        const auto find = [&](const std::string &name) -> std::optional<size_t> {
+        const auto find =
+          [&](const std::string &name) -> std::optional<size_t> {
           const auto at = std::find(fields.begin(), fields.end(), name);
           if (at == fields.end())
             return std::nullopt;
@@ -80,7 +81,7 @@ namespace Spheroid
       std::string
       where(const std::string &filename, const unsigned int line)
       {
-        return "Measured data: " + filename + ", line " +
+        return "Fit/Measured data: " + filename + ", line " +
                std::to_string(line) + ": ";
       }
     } // namespace
@@ -92,7 +93,7 @@ namespace Spheroid
     {
       std::ifstream in(filename);
       AssertThrow(in,
-                  ExcMessage("Measured data: cannot open the file '" +
+                  ExcMessage("Fit/Measured data: cannot open the file '" +
                              filename + "'."));
       MeasuredCurve curve;
       curve.filename = filename;
@@ -106,13 +107,12 @@ namespace Spheroid
           layout = recognise_header(split_fields(line));
         }
       AssertThrow(layout,
-                  ExcMessage(
-                    "Measured data: " + filename +
-                    " has no header line with the columns time, force "
-                    "(and height) of statistics.csv, nor those of a "
-                    "Microsquisher export (Time (ms), Force (uN), Tip "
-                    "Displacement (um), Current Size (um))."));
-      curve.format            = layout->format;
+                  ExcMessage("Fit/Measured data: " + filename +
+                             " has no header line with the columns time, force "
+                             "(and height) of statistics.csv, nor those of a "
+                             "Microsquisher export (Time (ms), Force (uN), Tip "
+                             "Displacement (um), Current Size (um))."));
+      curve.format             = layout->format;
       const bool microsquisher = (curve.format == DataFormat::microsquisher);
       const std::vector<std::string> required =
         microsquisher ?
@@ -122,11 +122,11 @@ namespace Spheroid
         AssertThrow(layout->index.count(name),
                     ExcMessage(where(filename, line_number) +
                                "the header lacks the column '" + name + "'."));
-      const std::string time_name   = microsquisher ? "Time (ms)" : "time";
-      const std::string force_name  = microsquisher ? "Force (uN)" : "force";
-      const std::string height_name = microsquisher ? "Current Size (um)" :
-                                                      "height";
-      const bool        with_height = layout->index.count(height_name) > 0;
+      const std::string time_name  = microsquisher ? "Time (ms)" : "time";
+      const std::string force_name = microsquisher ? "Force (uN)" : "force";
+      const std::string height_name =
+        microsquisher ? "Current Size (um)" : "height";
+      const bool with_height = layout->index.count(height_name) > 0;
       // Microsquisher exports are in ms, uN and um.
       const double time_unit   = microsquisher ? 1e-3 : 1;
       const double force_unit  = microsquisher ? 1e-6 : 1;
@@ -138,7 +138,7 @@ namespace Spheroid
           if (Utilities::trim(line).empty())
             continue;
           const std::vector<std::string> fields = split_fields(line);
-          const auto value = [&](const std::string &name) {
+          const auto                     value  = [&](const std::string &name) {
             const size_t k = layout->index.at(name);
             AssertThrow(k < fields.size(),
                         ExcMessage(where(filename, line_number) +
@@ -161,14 +161,16 @@ namespace Spheroid
             AssertThrow(std::isfinite(number),
                         ExcMessage(where(filename, line_number) +
                                    "the column '" + name + "' holds " +
-                                   fields[k] + "; every value must be finite."));
+                                   fields[k] +
+                                   "; every value must be finite."));
             return number;
           };
           const double t = time_unit * value(time_name);
           AssertThrow(curve.time.empty() || t > curve.time.back(),
-                      ExcMessage(where(filename, line_number) + "the time " +
-                                 fields[layout->index.at(time_name)] +
-                                 " does not increase on the row before."));
+                      ExcMessage(
+                        where(filename, line_number) + "the time " +
+                        fields[layout->index.at(time_name)] +
+                        " is not later than the time on the line before."));
           curve.time.push_back(t);
           curve.force.push_back(force_unit * value(force_name));
           if (with_height)
@@ -178,7 +180,7 @@ namespace Spheroid
                                          value("Tip Displacement (um)"));
         }
       AssertThrow(curve.time.size() >= minimal_number_of_rows,
-                  ExcMessage("Measured data: " + filename + " has " +
+                  ExcMessage("Fit/Measured data: " + filename + " has " +
                              std::to_string(curve.time.size()) +
                              " rows of data; a fit needs at least " +
                              std::to_string(minimal_number_of_rows) + "."));
@@ -193,8 +195,9 @@ namespace Spheroid
             t -= t0;
           for (double &d : curve.plate_travel)
             d -= d0;
-          const auto [low, high] = std::minmax_element(
-            curve.plate_travel.begin(), curve.plate_travel.end());
+          const auto [low, high] =
+            std::minmax_element(curve.plate_travel.begin(),
+                                curve.plate_travel.end());
           if (-*low > *high)
             for (double &d : curve.plate_travel)
               d = -d;

@@ -98,9 +98,9 @@ namespace Spheroid
       AssertThrow(times.size() >= 2 && times.size() == approach.size() &&
                     times.front() == 0,
                   dealii::ExcInternalError());
-      travel_times    = times;
-      travel_approach = approach;
-      const auto   peak = std::max_element(approach.begin(), approach.end());
+      travel_times         = times;
+      travel_approach      = approach;
+      const auto   peak    = std::max_element(approach.begin(), approach.end());
       const double largest = *peak;
       std::size_t  last_held = peak - approach.begin();
       for (std::size_t i = last_held; i < approach.size(); ++i)
@@ -110,7 +110,7 @@ namespace Spheroid
       hold_time        = times[last_held] - compression_time;
       end_time         = times.back();
       release          = Release::slow;
-      plate_speed      = (compression_time > 0 ? largest / compression_time : 0);
+      plate_speed = (compression_time > 0 ? largest / compression_time : 0);
     }
 
 
@@ -123,14 +123,15 @@ namespace Spheroid
         {
           if (t_clamped >= travel_times.back())
             return travel_approach.back();
-          const std::size_t i =
-            std::upper_bound(travel_times.begin(), travel_times.end(), t_clamped) -
-            travel_times.begin();
+          const std::size_t i = std::upper_bound(travel_times.begin(),
+                                                 travel_times.end(),
+                                                 t_clamped) -
+                                travel_times.begin();
           const double w = (t_clamped - travel_times[i - 1]) /
                            (travel_times[i] - travel_times[i - 1]);
           return (1 - w) * travel_approach[i - 1] + w * travel_approach[i];
         }
-      const double maximum   = plate_speed * compression_time;
+      const double maximum = plate_speed * compression_time;
       switch (phase(t_clamped))
         {
           case Phase::compression:

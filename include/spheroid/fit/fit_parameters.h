@@ -39,8 +39,8 @@ namespace Spheroid
       bool                     fit_height = false;
       /// Standard deviations of the measurement noise [N], [m]; 0: estimated
       /// from the data.
-      double       force_noise  = 0;
-      double       height_noise = 0;
+      double       force_noise    = 0;
+      double       height_noise   = 0;
       unsigned int max_iterations = 50;
       /// MPI ranks that share one forward run; the others run concurrently.
       unsigned int ranks_per_run = 1;

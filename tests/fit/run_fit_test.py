@@ -1,0 +1,159 @@
+#!/usr/bin/env python3
+"""Synthetic recovery: the program fits data that it made itself.
+
+  run_fit_test.py SPHEROID MPIEXEC RANKS WORKDIR
+
+Runs an axisymmetric solid sphere (compress 12 s, hold 20 s, slow release
+to 44 s) with Young's modulus 9 kPa, Alpha 0.2, Relaxation time 10 s, adds
+seeded Gaussian noise (1 % of the peak force; 0.1 um on the height) and
+fits the three parameters, started twice off (18 kPa, 0.4, 20 s):
+
+  statistics/     the data in the program's own columns (force only);
+  microsquisher/  the same run as a Microsquisher export (ms, uN, um; the
+                  plate driven by the exported tip travel), force and
+                  height together (Fit height = true).
+
+Each fit must converge with every true value inside its 95 % interval,
+fit.csv must have the contract's header and one row per parameter, and the
+fitted run's statistics.csv must be there.
+"""
+import csv
+import os
+import random
+import shutil
+import subprocess
+import sys
+
+SCENE = """set Model = solid
+set Dimension = 2
+subsection Geometry
+  set Shape = sphere
+  set Symmetry = axisymmetric
+  set Global refinement = 1
+end
+subsection Loading
+  set Plate speed = 3e-6
+  set Compression time = 12
+  set Hold time = 20
+  set Release = slow
+  set End time = 44
+end
+subsection Time stepping
+  set Time step = 1
+end
+subsection Output
+  set Write fields = false
+end
+"""
+TRUTH = {"Young's modulus": 9e3, "Alpha": 0.2, "Relaxation time": 10}
+START = """subsection Material
+  set Young's modulus = 18e3
+  set Alpha = 0.4
+  set Relaxation time = 20
+end
+"""
+
+
+def fail(message):
+    print("FAILED: " + message)
+    sys.exit(1)
+
+
+def run(spheroid, mpiexec, ranks, directory, prm):
+    command = ([mpiexec, "-np", str(ranks), "--oversubscribe"]
+               if ranks > 1 else []) + [spheroid, prm]
+    done = subprocess.run(command, cwd=directory, capture_output=True,
+                          text=True, timeout=600)
+    if done.returncode != 0:
+        fail("%s failed:\n%s" % (prm, done.stderr))
+    return done.stdout
+
+
+def check_fit(directory):
+    with open(os.path.join(directory, "output", "fit.csv")) as f:
+        lines = f.read().strip().split("\n")
+    if lines[0] != "parameter,value,standard_error,lower_95,upper_95":
+        fail("fit.csv header: " + lines[0])
+    rows = {row[0]: [float(v) for v in row[1:]]
+            for row in csv.reader(lines[1:])}
+    if sorted(rows) != sorted(TRUTH):
+        fail("fit.csv rows: %s" % sorted(rows))
+    with open(os.path.join(directory, "output", "fit.txt")) as f:
+        report = f.read()
+    if "converged:" not in report:
+        fail("the fit did not converge:\n" + report)
+    for name, true in TRUTH.items():
+        value, error, lower, upper = rows[name]
+        print("  %-16s %.6g +- %.3g, 95 %% [%.6g, %.6g], true %g" %
+              (name, value, error, lower, upper, true))
+        if not lower <= true <= upper:
+            fail("%s: the true %g lies outside [%g, %g]" %
+                 (name, true, lower, upper))
+        if not 0 < error < 0.2 * true:
+            fail("%s: standard error %g" % (name, error))
+    if not os.path.exists(os.path.join(directory, "output", "statistics.csv")):
+        fail("the fitted run's statistics.csv is missing")
+
+
+def main():
+    spheroid, mpiexec, ranks, workdir = sys.argv[1:5]
+    ranks = int(ranks)
+    os.environ["OMPI_ALLOW_RUN_AS_ROOT"] = "1"
+    os.environ["OMPI_ALLOW_RUN_AS_ROOT_CONFIRM"] = "1"
+    shutil.rmtree(workdir, ignore_errors=True)
+    os.makedirs(workdir)
+    with open(os.path.join(workdir, "scene.prm"), "w") as f:
+        f.write(SCENE)
+    with open(os.path.join(workdir, "truth.prm"), "w") as f:
+        f.write("include scene.prm\nset Output directory = truth\n")
+    run(spheroid, mpiexec, 1, workdir, "truth.prm")
+    with open(os.path.join(workdir, "truth", "statistics.csv")) as f:
+        rows = list(csv.DictReader(f))
+    peak = max(float(r["force"]) for r in rows)
+    noise = random.Random(20261218)
+
+    directory = os.path.join(workdir, "statistics")
+    os.makedirs(directory)
+    shutil.copy(os.path.join(workdir, "scene.prm"), directory)
+    with open(os.path.join(directory, "measured.csv"), "w") as f:
+        f.write("time,force\n")
+        for r in rows:
+            f.write("%s,%.12g\n" % (r["time"], float(r["force"]) +
+                                   noise.gauss(0, 0.01 * peak)))
+    with open(os.path.join(directory, "fit.prm"), "w") as f:
+        f.write("include scene.prm\nset Output directory = output\n" + START +
+                "subsection Fit\n  set Measured data = measured.csv\nend\n")
+    print("statistics.csv columns, force:")
+    run(spheroid, mpiexec, ranks, directory, "fit.prm")
+    check_fit(directory)
+
+    directory = os.path.join(workdir, "microsquisher")
+    os.makedirs(directory)
+    shutil.copy(os.path.join(workdir, "scene.prm"), directory)
+    with open(os.path.join(directory, "export.csv"), "w") as f:
+        # An export starts with a preamble before its header.
+        f.write("Sample,synthetic\nTest,compression\n")
+        f.write("Time (ms),Force (uN),Tip Displacement (um),"
+                "Base Displacement (um),Current Size (um)\n")
+        for r in rows:
+            tip = 1e6 * float(r["plate_approach"])
+            f.write("%.6f,%.9g,%.9g,%.9g,%.9g\n" % (
+                1e3 * float(r["time"]),
+                1e6 * float(r["force"]) + noise.gauss(0, 1e6 * 0.01 * peak),
+                tip, tip + 5, 1e6 * float(r["height"]) + noise.gauss(0, 0.1)))
+    with open(os.path.join(directory, "fit.prm"), "w") as f:
+        f.write("include scene.prm\nset Output directory = output\n" + START +
+                "subsection Fit\n  set Measured data = export.csv\n"
+                "  set Fit height = true\nend\n")
+    print("Microsquisher export, force and height:")
+    run(spheroid, mpiexec, ranks, directory, "fit.prm")
+    check_fit(directory)
+    with open(os.path.join(directory, "output", "fit-curve.csv")) as f:
+        header = f.readline().strip()
+    if header != ("time,measured_force,fitted_force,measured_height,"
+                  "fitted_height"):
+        fail("fit-curve.csv header: " + header)
+
+
+if __name__ == "__main__":
+    main()
