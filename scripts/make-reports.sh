@@ -28,6 +28,7 @@ scripts/report-work-precision.py --prm prm/paper-solid-slow-release.prm \
   --prm prm/paper-fluid-slow-release.prm --refinements 1,2 --time-steps 1,0.5 \
   --out $reports/work-precision
 scripts/report-stability.py --out $reports/stability
+scripts/report-fit.py --out $reports/fit
 
 # The fluid's cases where the ambient medium pulled on the plate, again
 # with an ambient medium 100 times thinner.

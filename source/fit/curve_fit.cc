@@ -229,6 +229,8 @@ namespace Spheroid
             get_entry(prm, "", "Resume computation");
           set_entry(prm, "", "Output directory", output);
           set_entry(prm, "", "Resume computation", "false");
+          // The run's parameters.prm is then a forward scene.
+          set_entry(prm, "Fit", "Measured data", "");
           if (!keep_output)
             {
               set_entry(prm, "Output", "Write fields", "false");
@@ -268,6 +270,7 @@ namespace Spheroid
             }
           set_entry(prm, "", "Output directory", user_output);
           set_entry(prm, "", "Resume computation", user_resume);
+          set_entry(prm, "Fit", "Measured data", fit.measured_data);
           set_entry(prm, "Output", "Write fields", user_fields);
           set_entry(prm,
                     "Checkpointing",

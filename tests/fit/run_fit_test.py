@@ -15,7 +15,8 @@ fits the three parameters, started twice off (18 kPa, 0.4, 20 s):
 
 Each fit must converge with every true value inside its 95 % interval,
 fit.csv must have the contract's header and one row per parameter, and the
-fitted run's statistics.csv must be there.
+fitted run's statistics.csv must be there, with a parameters.prm that is
+the forward scene with the fitted values.
 """
 import csv
 import os
@@ -93,6 +94,17 @@ def check_fit(directory):
             fail("%s: standard error %g" % (name, error))
     if not os.path.exists(os.path.join(directory, "output", "statistics.csv")):
         fail("the fitted run's statistics.csv is missing")
+    # The fitted run's parameters.prm is a forward scene with the values.
+    with open(os.path.join(directory, "output", "parameters.prm")) as f:
+        entries = [line.split("=", 1) for line in f if "=" in line]
+    settings = {name.strip().replace("set ", "", 1): value.split("#")[0].strip()
+                for name, value in entries}
+    if settings.get("Measured data", "?") != "":
+        fail("parameters.prm of the fitted run still names Measured data")
+    if abs(float(settings["Young's modulus"]) / rows["Young's modulus"][0]
+           - 1) > 1e-9:
+        fail("parameters.prm holds Young's modulus = %s, the fit %g" %
+             (settings["Young's modulus"], rows["Young's modulus"][0]))
 
 
 def main():
