@@ -338,10 +338,14 @@ namespace Spheroid
           std::ofstream csv(directory + "/fit.csv");
           csv << "parameter,value,standard_error,lower_95,upper_95\n"
               << std::setprecision(12);
+          const bool profile = !result.profile_lower_95.empty();
           for (unsigned int k = 0; k < report.names.size(); ++k)
             csv << report.names[k] << "," << result.values[k] << ","
-                << result.standard_errors[k] << "," << result.lower_95[k] << ","
-                << result.upper_95[k] << "\n";
+                << result.standard_errors[k] << ","
+                << (profile ? result.profile_lower_95[k] : result.lower_95[k])
+                << ","
+                << (profile ? result.profile_upper_95[k] : result.upper_95[k])
+                << "\n";
           AssertThrow(csv,
                       ExcMessage("Cannot write " + directory + "/fit.csv."));
         }
@@ -370,17 +374,25 @@ namespace Spheroid
              << " points"
              << (report.with_height ? ", force and height" : ", force")
              << ")\n\n";
+        const bool profile = !result.profile_lower_95.empty();
         text << std::left << std::setw(18) << "parameter" << std::setw(14)
-             << "value" << std::setw(14) << "std. error"
-             << "95 % interval\n";
+             << "value" << std::setw(14) << "std. error" << std::setw(24)
+             << "95 % (linearised)"
+             << (profile ? "95 % (profile likelihood)" : "") << "\n";
+        const auto interval = [](const double low, const double high) {
+          std::ostringstream text;
+          text << std::setprecision(4) << "[" << low << ", " << high << "]";
+          return text.str();
+        };
         for (unsigned int k = 0; k < report.names.size(); ++k)
-          {
-            text << std::setw(18) << report.names[k] << std::setw(14)
-                 << result.values[k] << std::setw(14)
-                 << result.standard_errors[k] << "[" << result.lower_95[k]
-                 << ", " << result.upper_95[k] << "]"
-                 << (result.at_bound[k] ? "  at its bound" : "") << "\n";
-          }
+          text << std::setw(18) << report.names[k] << std::setw(14)
+               << result.values[k] << std::setw(14) << result.standard_errors[k]
+               << std::setw(24)
+               << interval(result.lower_95[k], result.upper_95[k])
+               << (profile ? interval(result.profile_lower_95[k],
+                                      result.profile_upper_95[k]) :
+                             std::string())
+               << (result.at_bound[k] ? "  at its bound" : "") << "\n";
         if (!result.identifiable)
           text << "\nThe data do not determine the parameters: the Jacobian "
                   "at the optimum is singular, so some combination of them "
@@ -519,9 +531,10 @@ namespace Spheroid
       report.n_groups = runs.groups();
 
       LeastSquaresProblem problem;
-      problem.names          = fit.parameters;
-      problem.max_iterations = fit.max_iterations;
-      problem.n_residuals    = curve.time.size() * (report.with_height ? 2 : 1);
+      problem.names             = fit.parameters;
+      problem.max_iterations    = fit.max_iterations;
+      problem.profile_intervals = fit.profile_intervals;
+      problem.n_residuals = curve.time.size() * (report.with_height ? 2 : 1);
       for (const std::string &name : fit.parameters)
         {
           const double start = std::stod(get_entry(prm, "Material", name));

@@ -71,6 +71,16 @@ namespace Spheroid
         "MPI ranks that compute one forward run together; with more ranks "
         "the runs of one Jacobian (one per parameter and direction) are "
         "computed concurrently, in groups of this size.");
+      prm.declare_entry(
+        "Confidence intervals",
+        "linearised",
+        Selection("linearised|profile likelihood"),
+        "The 95 % intervals of fit.csv: linearised (value -+ t times the "
+        "standard error, from the Jacobian at the optimum) or profile "
+        "likelihood (for each parameter the values at which the others, "
+        "fitted again, raise the sum of squares by the same threshold; "
+        "asymmetric where the model is strongly nonlinear, at the cost of "
+        "a fit of the others for each trial value).");
       prm.leave_subsection();
     }
 
@@ -89,6 +99,8 @@ namespace Spheroid
       height_noise   = prm.get_double("Height noise");
       max_iterations = prm.get_integer("Maximum iterations");
       ranks_per_run  = prm.get_integer("Ranks per forward run");
+      profile_intervals =
+        (prm.get("Confidence intervals") == "profile likelihood");
       prm.leave_subsection();
       if (!active())
         return;

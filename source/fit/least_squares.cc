@@ -4,6 +4,7 @@
 
 #include <ceres/ceres.h>
 #include <ceres/covariance.h>
+#include <ceres/manifold.h>
 
 #include <cmath>
 #include <iomanip>
@@ -26,10 +27,14 @@ namespace Spheroid
       class CurveCost : public ceres::CostFunction
       {
       public:
+        /// @p held: the parameter that a profile keeps fixed (its
+        /// Jacobian column is left zero), or -1.
         CurveCost(const LeastSquaresProblem &problem,
-                  const std::vector<double> &scale)
+                  const std::vector<double> &scale,
+                  const int                  held = -1)
           : problem(problem)
           , scale(scale)
+          , held(held)
         {
           set_num_residuals(problem.n_residuals);
           mutable_parameter_block_sizes()->push_back(scale.size());
@@ -62,22 +67,23 @@ namespace Spheroid
           std::vector<int>                 above(p, -1), below(p, -1);
           if (want_jacobian)
             for (unsigned int k = 0; k < p; ++k)
-              {
-                step[k] = relative_step * std::max(std::abs(y[k]), 1e-2);
-                std::vector<double> shifted = y;
-                if (y[k] + step[k] <= problem.upper[k] / scale[k])
-                  {
-                    shifted[k] = y[k] + step[k];
-                    above[k]   = batch.size();
-                    batch.push_back(physical(shifted));
-                  }
-                if (y[k] - step[k] >= problem.lower[k] / scale[k])
-                  {
-                    shifted[k] = y[k] - step[k];
-                    below[k]   = batch.size();
-                    batch.push_back(physical(shifted));
-                  }
-              }
+              if (static_cast<int>(k) != held)
+                {
+                  step[k] = relative_step * std::max(std::abs(y[k]), 1e-2);
+                  std::vector<double> shifted = y;
+                  if (y[k] + step[k] <= problem.upper[k] / scale[k])
+                    {
+                      shifted[k] = y[k] + step[k];
+                      above[k]   = batch.size();
+                      batch.push_back(physical(shifted));
+                    }
+                  if (y[k] - step[k] >= problem.lower[k] / scale[k])
+                    {
+                      shifted[k] = y[k] - step[k];
+                      below[k]   = batch.size();
+                      batch.push_back(physical(shifted));
+                    }
+                }
           const std::vector<std::vector<double>> results =
             problem.evaluate(batch);
           forward_runs += batch.size();
@@ -90,6 +96,12 @@ namespace Spheroid
           double *J = jacobians[0];
           for (unsigned int k = 0; k < p; ++k)
             {
+              if (static_cast<int>(k) == held)
+                {
+                  for (unsigned int i = 0; i < n; ++i)
+                    J[i * p + k] = 0;
+                  continue;
+                }
               const bool up   = above[k] >= 0 && results[above[k]].size() == n;
               const bool down = below[k] >= 0 && results[below[k]].size() == n;
               if (!up && !down)
@@ -127,6 +139,7 @@ namespace Spheroid
 
         const LeastSquaresProblem &problem;
         const std::vector<double>  scale;
+        const int                  held;
 
         mutable std::vector<double> cached_point, cached_residuals,
           cached_jacobian;
@@ -170,6 +183,157 @@ namespace Spheroid
         const std::vector<double> &y;
         const CurveCost           &cost;
       };
+
+
+      /// Solver settings shared by the fit and its profiles.
+      ceres::Solver::Options
+      solver_options(const unsigned int max_iterations)
+      {
+        ceres::Solver::Options options;
+        options.trust_region_strategy_type = ceres::LEVENBERG_MARQUARDT;
+        options.linear_solver_type         = ceres::DENSE_QR;
+        options.max_num_iterations         = max_iterations;
+        options.function_tolerance         = 1e-10;
+        options.parameter_tolerance        = 1e-8;
+        options.gradient_tolerance         = 1e-12;
+        options.num_threads                = 1;
+        options.logging_type               = ceres::SILENT;
+        return options;
+      }
+
+
+
+      /**
+       * The profile of parameter @p k: the least sum of squares with y_k
+       * held at @p value and the others fitted again, from @p y (which
+       * returns the minimiser, the next profile point's start).  +inf if
+       * the run there fails.
+       */
+      double
+      profile_sum_of_squares(const LeastSquaresProblem &problem,
+                             const std::vector<double> &scale,
+                             const unsigned int         k,
+                             const double               value,
+                             std::vector<double>       &y,
+                             unsigned int              &forward_runs)
+      {
+        const unsigned int p = scale.size();
+        y[k]                 = value;
+        auto          *cost  = new CurveCost(problem, scale, k);
+        ceres::Problem ceres_problem;
+        ceres_problem.AddResidualBlock(cost, nullptr, y.data());
+        double sum_of_squares = std::numeric_limits<double>::infinity();
+        if (p == 1)
+          {
+            // Nothing left to fit: the profile is the sum of squares.
+            double cost_value = 0;
+            if (ceres_problem.Evaluate(ceres::Problem::EvaluateOptions(),
+                                       &cost_value,
+                                       nullptr,
+                                       nullptr,
+                                       nullptr))
+              sum_of_squares = 2 * cost_value;
+          }
+        else
+          {
+            ceres_problem.SetManifold(y.data(),
+                                      new ceres::SubsetManifold(p, {int(k)}));
+            for (unsigned int j = 0; j < p; ++j)
+              if (j != k)
+                {
+                  ceres_problem.SetParameterLowerBound(
+                    y.data(), j, problem.lower[j] / scale[j]);
+                  ceres_problem.SetParameterUpperBound(
+                    y.data(), j, problem.upper[j] / scale[j]);
+                }
+            ceres::Solver::Summary summary;
+            ceres::Solve(solver_options(problem.max_iterations),
+                         &ceres_problem,
+                         &summary);
+            if (summary.IsSolutionUsable())
+              sum_of_squares = 2 * summary.final_cost;
+          }
+        forward_runs += cost->forward_runs;
+        return sum_of_squares;
+      }
+
+
+
+      /**
+       * Where the profile of parameter @p k, going from the optimum @p y in
+       * the direction @p direction, first rises by @p rise above
+       * @p minimum: bracketed from the linearised bound outwards, then
+       * narrowed by regula falsi (Illinois) to 2 % of @p rise; the bound if
+       * it never rises so far.
+       */
+      double
+      profile_crossing(const LeastSquaresProblem &problem,
+                       const std::vector<double> &scale,
+                       const std::vector<double> &y_optimum,
+                       const unsigned int         k,
+                       const int                  direction,
+                       const double               linear_width,
+                       const double               minimum,
+                       const double               rise,
+                       unsigned int              &forward_runs)
+      {
+        const double bound =
+          (direction > 0 ? problem.upper[k] : problem.lower[k]) / scale[k];
+        const double        optimum = y_optimum[k];
+        std::vector<double> y       = y_optimum;
+        const auto          excess  = [&](const double value) {
+          return profile_sum_of_squares(
+                   problem, scale, k, value, y, forward_runs) -
+                 minimum - rise;
+        };
+        // Bracket: inside (excess < 0) at the optimum, outside further out.
+        double inside = optimum, inside_excess = -rise;
+        double outside        = optimum + direction * linear_width;
+        double outside_excess = 0;
+        for (unsigned int expansion = 0;; ++expansion)
+          {
+            if ((outside - bound) * direction >= 0)
+              {
+                outside        = bound;
+                outside_excess = excess(outside);
+                if (outside_excess <= 0)
+                  return bound * scale[k];
+                break;
+              }
+            outside_excess = excess(outside);
+            if (outside_excess > 0 || expansion == 6)
+              break;
+            inside        = outside;
+            inside_excess = outside_excess;
+            outside       = optimum + 2 * (outside - optimum);
+          }
+        if (outside_excess <= 0)
+          return outside * scale[k];
+        // A failed run (infinite excess) counts as outside; bisect then.
+        for (unsigned int iteration = 0; iteration < 12; ++iteration)
+          {
+            const double value = std::isfinite(outside_excess) ?
+                                   inside - inside_excess * (outside - inside) /
+                                              (outside_excess - inside_excess) :
+                                   0.5 * (inside + outside);
+            const double e     = excess(value);
+            if (std::abs(e) < 0.02 * rise)
+              return value * scale[k];
+            if (e < 0)
+              {
+                inside        = value;
+                inside_excess = e;
+                outside_excess *= 0.5;
+              }
+            else
+              {
+                outside        = value;
+                outside_excess = e;
+                inside_excess *= 0.5;
+              }
+          }
+        return 0.5 * (inside + outside) * scale[k];
+      }
     } // namespace
 
 
@@ -206,15 +370,7 @@ namespace Spheroid
         }
 
       ProgressReport         progress(problem, y, *cost);
-      ceres::Solver::Options options;
-      options.trust_region_strategy_type   = ceres::LEVENBERG_MARQUARDT;
-      options.linear_solver_type           = ceres::DENSE_QR;
-      options.max_num_iterations           = problem.max_iterations;
-      options.function_tolerance           = 1e-10;
-      options.parameter_tolerance          = 1e-8;
-      options.gradient_tolerance           = 1e-12;
-      options.num_threads                  = 1;
-      options.logging_type                 = ceres::SILENT;
+      ceres::Solver::Options options = solver_options(problem.max_iterations);
       options.update_state_every_iteration = true;
       options.callbacks.push_back(&progress);
       ceres::Solver::Summary summary;
@@ -263,6 +419,48 @@ namespace Spheroid
                 block[i * p + j] /
                   std::sqrt(block[i * p + i] * block[j * p + j]) :
                 (i == j ? 1. : 0.);
+        }
+      if (problem.profile_intervals)
+        {
+          const double rise =
+            result.residual_variance * t_quantile * t_quantile;
+          for (unsigned int k = 0; k < p; ++k)
+            {
+              // Outwards from the linearised bound (or a tenth of the start
+              // where the Jacobian says nothing).
+              const double width =
+                result.identifiable ?
+                  t_quantile * result.standard_errors[k] / scale[k] :
+                  0.1;
+              result.profile_lower_95.push_back(
+                profile_crossing(problem,
+                                 scale,
+                                 y,
+                                 k,
+                                 -1,
+                                 width,
+                                 result.sum_of_squares,
+                                 rise,
+                                 result.forward_runs));
+              result.profile_upper_95.push_back(
+                profile_crossing(problem,
+                                 scale,
+                                 y,
+                                 k,
+                                 +1,
+                                 width,
+                                 result.sum_of_squares,
+                                 rise,
+                                 result.forward_runs));
+              if (problem.report)
+                {
+                  std::ostringstream line;
+                  line << "profile of " << problem.names[k] << ": ["
+                       << result.profile_lower_95.back() << ", "
+                       << result.profile_upper_95.back() << "]";
+                  problem.report(line.str());
+                }
+            }
         }
       for (unsigned int k = 0; k < p; ++k)
         {

@@ -9,6 +9,9 @@ seeded Gaussian noise (1 % of the peak force; 0.1 um on the height) and
 fits the three parameters, started twice off (18 kPa, 0.4, 20 s):
 
   statistics/     the data in the program's own columns (force only);
+  profile/        (1 rank) Young's modulus and Alpha from the same data with
+                  profile-likelihood intervals, which must hold the truth
+                  and be within 25 % of the linearised widths;
   microsquisher/  the same run as a Microsquisher export (ms, uN, um; the
                   plate driven by the exported tip travel), force and
                   height together (Fit height = true).
@@ -107,6 +110,41 @@ def check_fit(directory):
              (settings["Young's modulus"], rows["Young's modulus"][0]))
 
 
+def check_profile(spheroid, mpiexec, workdir):
+    """Young's modulus and Alpha with Relaxation time at its true value,
+    profile-likelihood intervals: they must hold the truth and, on this
+    nearly linear problem, be about as wide as the linearised ones."""
+    directory = os.path.join(workdir, "profile")
+    os.makedirs(directory)
+    for name in ("scene.prm", "measured.csv"):
+        shutil.copy(os.path.join(workdir, "statistics", name), directory)
+    with open(os.path.join(directory, "fit.prm"), "w") as f:
+        f.write("include scene.prm\nset Output directory = output\n"
+                "subsection Material\n  set Young's modulus = 18e3\n"
+                "  set Alpha = 0.4\nend\n"
+                "subsection Fit\n  set Measured data = measured.csv\n"
+                "  set Parameters = Young's modulus, Alpha\n"
+                "  set Confidence intervals = profile likelihood\nend\n")
+    print("profile-likelihood intervals, Young's modulus and Alpha:")
+    run(spheroid, mpiexec, 1, directory, "fit.prm")
+    with open(os.path.join(directory, "output", "fit.csv")) as f:
+        rows = {r["parameter"]: r for r in csv.DictReader(f)}
+    for name in ("Young's modulus", "Alpha"):
+        value, error = float(rows[name]["value"]), float(rows[name]["standard_error"])
+        lower, upper = float(rows[name]["lower_95"]), float(rows[name]["upper_95"])
+        # The linearised half width is t(0.975, 43) = 2.017 standard errors.
+        ratio = (upper - lower) / (2 * 2.017 * error)
+        print("  %-16s %.6g, profile 95 %% [%.6g, %.6g], %.3f times the "
+              "linearised width, true %g" % (name, value, lower, upper, ratio,
+                                             TRUTH[name]))
+        if not lower < value < upper or not lower <= TRUTH[name] <= upper:
+            fail("%s: profile interval [%g, %g], value %g, true %g" %
+                 (name, lower, upper, value, TRUTH[name]))
+        if not 0.8 < ratio < 1.25:
+            fail("%s: the profile interval is %.3f times the linearised one" %
+                 (name, ratio))
+
+
 def main():
     spheroid, mpiexec, ranks, workdir = sys.argv[1:5]
     ranks = int(ranks)
@@ -138,6 +176,9 @@ def main():
     print("statistics.csv columns, force:")
     run(spheroid, mpiexec, ranks, directory, "fit.prm")
     check_fit(directory)
+
+    if ranks == 1:
+        check_profile(spheroid, mpiexec, workdir)
 
     directory = os.path.join(workdir, "microsquisher")
     os.makedirs(directory)

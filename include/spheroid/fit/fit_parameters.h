@@ -44,6 +44,8 @@ namespace Spheroid
       unsigned int max_iterations = 50;
       /// MPI ranks that share one forward run; the others run concurrently.
       unsigned int ranks_per_run = 1;
+      /// The intervals of fit.csv: profile likelihood instead of linearised.
+      bool profile_intervals = false;
     };
   } // namespace Fit
 } // namespace Spheroid

@@ -23,7 +23,10 @@ namespace Spheroid
       std::vector<double>      start, lower, upper;
       unsigned int             n_residuals    = 0;
       unsigned int             max_iterations = 50;
-      BatchEvaluator           evaluate;
+      /// Also the profile-likelihood intervals (a fit of the others for
+      /// each trial value of each parameter).
+      bool           profile_intervals = false;
+      BatchEvaluator evaluate;
       /// Receives one line per iteration.
       std::function<void(const std::string &)> report;
     };
@@ -34,8 +37,13 @@ namespace Spheroid
       std::vector<double> values;
       /// Standard errors scaled by the residual variance; +inf where the
       /// data do not determine the parameter (a singular Jacobian).
-      std::vector<double>              standard_errors;
-      std::vector<double>              lower_95, upper_95;
+      std::vector<double> standard_errors;
+      /// Linearised 95 % intervals: value -+ t standard error.
+      std::vector<double> lower_95, upper_95;
+      /// Profile-likelihood 95 % intervals (with profile_intervals): the
+      /// values of each parameter at which the others, fitted again, raise
+      /// the sum of squares by s^2 t^2; a bound where it never rises so far.
+      std::vector<double>              profile_lower_95, profile_upper_95;
       std::vector<std::vector<double>> correlation;
       bool                             identifiable = true;
       std::vector<bool>                at_bound;
@@ -53,7 +61,8 @@ namespace Spheroid
      * the Jacobian by central differences (one-sided at a bound).  The
      * covariance is s^2 (J^T J)^-1 at the optimum with s^2 the residual
      * variance, sum of squares / (n - p); the 95 % intervals take Student's
-     * t with n - p degrees of freedom.
+     * t with n - p degrees of freedom.  The profile-likelihood intervals
+     * follow the same threshold without linearising the model.
      */
     LeastSquaresResult
     solve_least_squares(const LeastSquaresProblem &problem);
