@@ -133,6 +133,11 @@ namespace Spheroid
           model = std::make_unique<Fluid::FluidModel<dim>>(context, prm);
         else
           model = std::make_unique<Solid::SolidModel<dim>>(context, prm);
+        if (!options.sensitivities.empty())
+          {
+            model->enable_sensitivities(options.sensitivities);
+            with_sensitivities = true;
+          }
       }
     catch (...)
       {
@@ -220,6 +225,13 @@ namespace Spheroid
     statistics->add_value("wall_time",
                           earlier_wall_time + wall_clock.wall_time());
     statistics->finish_row();
+    if (with_sensitivities)
+      {
+        std::vector<double> row = model->force_sensitivities();
+        for (const double d : model->height_sensitivities())
+          row.push_back(d);
+        sensitivity_table.push_back(row);
+      }
 
     const double force       = statistics->last_value("force");
     summary.peak_force       = std::max(summary.peak_force, force);

@@ -463,44 +463,73 @@ namespace Spheroid
 
 
     template <int dim>
-    void
-    SolidModel<dim>::update_history()
+    std::vector<ViscoelasticState<3>>
+    SolidModel<dim>::updated_states(const Vector             &displacement,
+                                    const ViscoelasticLaw<3> &step_law,
+                                    const int                 entry,
+                                    const double              state_shift) const
     {
-      const FEValuesExtractors::Vector displacement(0);
-      FEValues<dim>                    fe_values(mapping,
+      const FEValuesExtractors::Vector  displacement_part(0);
+      FEValues<dim>                     fe_values(mapping,
                               fe,
                               quadrature,
                               update_values | update_gradients |
                                 update_quadrature_points);
-      FEFaceValues<dim>                fe_face_values(
-        mapping, fe, face_quadrature, update_values | update_quadrature_points);
-      std::vector<Tensor<2, dim>> gradients(quadrature.size());
-      std::vector<Tensor<1, dim>> displacements(quadrature.size());
-      std::vector<Tensor<1, dim>> face_u(face_quadrature.size());
-      std::vector<Tensor<1, dim>> face_u_old(face_quadrature.size());
-      const bool                  sticking =
-        (context.contact.friction == Contact::Friction::sticking);
-
+      std::vector<Tensor<2, dim>>       gradients(quadrature.size());
+      std::vector<Tensor<1, dim>>       displacements(quadrature.size());
+      std::vector<ViscoelasticState<3>> states;
       for (const auto &cell : dof_handler.active_cell_iterators())
         if (cell->is_locally_owned())
           {
             fe_values.reinit(cell);
-            fe_values[displacement].get_function_gradients(solution, gradients);
-            fe_values[displacement].get_function_values(solution,
-                                                        displacements);
+            fe_values[displacement_part].get_function_gradients(displacement,
+                                                                gradients);
+            fe_values[displacement_part].get_function_values(displacement,
+                                                             displacements);
             const auto point_history = history.get_data(cell);
             for (const unsigned int q : fe_values.quadrature_point_indices())
               {
                 const Tensor<2, dim> F =
                   unit_symmetric_tensor<dim>() + gradients[q];
-                point_history[q]->state = law.updated_state(
+                const ViscoelasticState<3> &stored = point_history[q]->state;
+                states.push_back(step_law.updated_state(
                   embedded<dim>(F,
                                 hoop_stretch(context.geometry.is_axisymmetric(),
                                              fe_values,
                                              displacements,
                                              q)),
-                  point_history[q]->state);
+                  entry < 0 ?
+                    stored :
+                    add_scaled(stored,
+                               state_shift,
+                               state_derivatives[states.size()][entry])));
               }
+          }
+      return states;
+    }
+
+
+
+    template <int dim>
+    void
+    SolidModel<dim>::update_history()
+    {
+      const FEValuesExtractors::Vector displacement(0);
+      FEFaceValues<dim>                fe_face_values(
+        mapping, fe, face_quadrature, update_values | update_quadrature_points);
+      std::vector<Tensor<1, dim>> face_u(face_quadrature.size());
+      std::vector<Tensor<1, dim>> face_u_old(face_quadrature.size());
+      const bool                  sticking =
+        (context.contact.friction == Contact::Friction::sticking);
+
+      const std::vector<ViscoelasticState<3>> states =
+        updated_states(solution, law, -1, 0);
+      std::size_t next_state = 0;
+      for (const auto &cell : dof_handler.active_cell_iterators())
+        if (cell->is_locally_owned())
+          {
+            for (const auto &stored : history.get_data(cell))
+              stored->state = states[next_state++];
 
             if (!sticking || !cell->at_boundary())
               continue;

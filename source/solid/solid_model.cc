@@ -203,7 +203,8 @@ namespace Spheroid
             if (face->at_boundary() &&
                 face->boundary_id() == Geometry::BoundaryId::free_surface)
               h = std::min(h, face->diameter());
-      h = Utilities::MPI::min(h, comm);
+      h                 = Utilities::MPI::min(h, comm);
+      penalty_cell_size = h;
       normal_penalty =
         context.contact.normal_penalty(context.material.youngs_modulus, h);
 
@@ -493,6 +494,8 @@ namespace Spheroid
     void
     SolidModel<dim>::accept_time_step()
     {
+      if (!sensitivity_entries.empty())
+        compute_sensitivities();
       update_history();
       older_solution         = old_solution;
       old_solution           = solution;

@@ -5,6 +5,7 @@
 #include <spheroid/io/statistics_table.h>
 
 #include <string>
+#include <vector>
 
 namespace Spheroid
 {
@@ -75,6 +76,32 @@ namespace Spheroid
     /// detach_checkpoint_data() returned on this rank).
     virtual void
     resume(const std::string &rank_state) = 0;
+
+    /// Whether the model can differentiate its discrete solution with
+    /// respect to Material entries (fits use it instead of finite
+    /// differences of whole runs).
+    virtual bool
+    provides_sensitivities() const
+    {
+      return false;
+    }
+    /// From the next accepted step on, keeps the derivatives of force and
+    /// height with respect to the Material entries @p entries.
+    virtual void
+    enable_sensitivities(const std::vector<std::string> &)
+    {}
+    /// d(force)/d(entry) and d(height)/d(entry) of the last accepted state,
+    /// one per enabled entry, in the units of the statistics columns.
+    virtual std::vector<double>
+    force_sensitivities() const
+    {
+      return {};
+    }
+    virtual std::vector<double>
+    height_sensitivities() const
+    {
+      return {};
+    }
   };
 } // namespace Spheroid
 

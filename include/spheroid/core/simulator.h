@@ -46,6 +46,9 @@ namespace Spheroid
     /// The upper plate's measured travel: times [s] from 0 and approach
     /// [m]; empty: the constant speed of subsection Loading.
     std::vector<double> travel_times, travel_approach;
+    /// Material entries whose derivatives the model keeps (where it
+    /// provides them), recorded with every statistics row.
+    std::vector<std::string> sensitivities;
   };
 
   /**
@@ -85,6 +88,14 @@ namespace Spheroid
     statistics_table() const
     {
       return *statistics;
+    }
+
+    /// Per statistics row: d(force)/d(entry) for each entry of
+    /// RunOptions::sensitivities, then d(height)/d(entry).
+    const std::vector<std::vector<double>> &
+    sensitivity_rows() const
+    {
+      return sensitivity_table;
     }
 
     /// The model, for verification that drives it directly after setup().
@@ -146,7 +157,9 @@ namespace Spheroid
     /// Where the time loop is.
     RunState state;
     /// Wall time of the runs that this one continues [s].
-    double earlier_wall_time = 0;
+    double                           earlier_wall_time  = 0;
+    bool                             with_sensitivities = false;
+    std::vector<std::vector<double>> sensitivity_table;
   };
 } // namespace Spheroid
 

@@ -111,6 +111,17 @@ namespace Spheroid
       void
       resume(const std::string &rank_state) override;
 
+      /// Direct differentiation (solid_sensitivity.cc), with frictionless
+      /// plates: sticking anchors would need derivatives of their own.
+      bool
+      provides_sensitivities() const override;
+      void
+      enable_sensitivities(const std::vector<std::string> &entries) override;
+      std::vector<double>
+      force_sensitivities() const override;
+      std::vector<double>
+      height_sensitivities() const override;
+
     private:
       using CellIterator =
         typename dealii::DoFHandler<dim>::active_cell_iterator;
@@ -151,6 +162,21 @@ namespace Spheroid
       set_solution(const Vector &owned);
       double
       current_height() const;
+      // Sensitivities (solid_sensitivity.cc)
+      /// At the converged state of the step being accepted, before the
+      /// history moves on: the derivatives of the solution, of force and
+      /// height, and of the new history, for every enabled entry.
+      void
+      compute_sensitivities();
+      /// The new states at the quadrature points for the solution
+      /// @p displacement, from the states now stored (shifted by
+      /// @p state_shift times the stored sensitivities of entry @p entry,
+      /// if @p entry >= 0) with @p step_law.
+      std::vector<ViscoelasticState<3>>
+      updated_states(const Vector             &displacement,
+                     const ViscoelasticLaw<3> &step_law,
+                     const int                 entry,
+                     const double              state_shift) const;
 
       SimulationContext<dim> context;
       SolidSolverParameters  parameters;
@@ -211,6 +237,17 @@ namespace Spheroid
           CellDataTransfer<dim, dim, std::vector<std::vector<double>>>>
                                        history_transfer;
       std::vector<std::vector<double>> packed_history;
+
+      /// The Material entries differentiated, the derivatives of force and
+      /// height at the last accepted state, and per quadrature point (in
+      /// the order of the locally owned cells) the derivatives of its
+      /// state, one per entry.
+      std::vector<std::string>                       sensitivity_entries;
+      std::vector<double>                            force_derivatives;
+      std::vector<double>                            height_derivatives;
+      std::vector<std::vector<ViscoelasticState<3>>> state_derivatives;
+      /// The cell size that the plates' penalty is scaled by [m].
+      double penalty_cell_size = 0;
     };
   } // namespace Solid
 } // namespace Spheroid

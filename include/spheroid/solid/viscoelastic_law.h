@@ -26,6 +26,21 @@ namespace Spheroid
       dealii::SymmetricTensor<2, dim> inverse_right_cauchy_green;
     };
 
+    /// a + factor b, tensor by tensor: a state moved along a derivative,
+    /// or (factor -1) the difference of two states.
+    template <int dim>
+    ViscoelasticState<dim>
+    add_scaled(const ViscoelasticState<dim> &a,
+               const double                  factor,
+               const ViscoelasticState<dim> &b)
+    {
+      ViscoelasticState<dim> sum = a;
+      for (unsigned int i = 0; i < sum.internal_tensors.size(); ++i)
+        sum.internal_tensors[i] += factor * b.internal_tensors[i];
+      sum.inverse_right_cauchy_green += factor * b.inverse_right_cauchy_green;
+      return sum;
+    }
+
     /**
      * The finite-strain standard linear solid of doc/solid-model.md, in
      * Kirchhoff form:
