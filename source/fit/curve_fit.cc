@@ -120,6 +120,9 @@ namespace Spheroid
       struct ModelCurve
       {
         std::vector<double> force, height;
+        /// With sensitivities: [k][i], the derivatives with respect to the
+        /// k-th fitted entry.
+        std::vector<std::vector<double>> force_derivatives, height_derivatives;
       };
 
 
@@ -206,16 +209,32 @@ namespace Spheroid
           return curves;
         }
 
+        /// The model curve at @p values with its derivatives, from one run
+        /// of all ranks together; false if it failed.
+        bool
+        compute_with_sensitivities(const std::vector<double> &values,
+                                   ModelCurve                &model)
+        {
+          return run(values,
+                     world,
+                     get_entry(prm, "", "Output directory") + "/fit-runs/all",
+                     model,
+                     false,
+                     true);
+        }
+
         /// One run with the fitted entries at @p values in @p output on
         /// @p communicator; false if it failed.  With @p keep_output the
         /// scene's own output settings stay (the final run), else fields,
-        /// checkpoints and the step lines are off.
+        /// checkpoints and the step lines are off; with @p sensitivities
+        /// the model's derivatives come too.
         bool
         run(const std::vector<double> &values,
             const MPI_Comm             communicator,
             const std::string         &output,
             ModelCurve                &model,
-            const bool                 keep_output = false)
+            const bool                 keep_output   = false,
+            const bool                 sensitivities = false)
         {
           for (unsigned int k = 0; k < values.size(); ++k)
             set_entry(prm, "Material", fit.parameters[k], exact(values[k]));
@@ -241,6 +260,8 @@ namespace Spheroid
             {
               RunOptions quiet = options;
               quiet.verbose    = keep_output && options.verbose;
+              if (sensitivities)
+                quiet.sensitivities = fit.parameters;
               Simulator<dim> simulator(prm, communicator, quiet);
               simulator.run();
               const IO::StatisticsTable &table  = simulator.statistics_table();
@@ -263,6 +284,23 @@ namespace Spheroid
                   model.force.push_back(interpolate(t, force, time));
                   model.height.push_back(interpolate(t, height, time));
                 }
+              // The interpolation is linear in the rows, so it carries
+              // their derivatives over unchanged.
+              const unsigned int p = fit.parameters.size();
+              model.force_derivatives.assign(sensitivities ? p : 0, {});
+              model.height_derivatives.assign(sensitivities ? p : 0, {});
+              for (unsigned int k = 0; sensitivities && k < p; ++k)
+                for (const bool of_force : {true, false})
+                  {
+                    std::vector<double> rows;
+                    for (const std::vector<double> &row :
+                         simulator.sensitivity_rows())
+                      rows.push_back(row[of_force ? k : p + k]);
+                    auto &derivatives = of_force ? model.force_derivatives[k] :
+                                                   model.height_derivatives[k];
+                    for (const double time : curve.time)
+                      derivatives.push_back(interpolate(t, rows, time));
+                  }
             }
           catch (const std::exception &)
             {
@@ -441,9 +479,12 @@ namespace Spheroid
              << result.residual_variance
              << " (near 1 if the model explains the data to its noise)\n";
         text << "\nLevenberg-Marquardt: " << result.iterations
-             << " iterations, " << result.forward_runs
-             << " forward runs in groups of " << report.n_groups
-             << " at a time, " << report.wall_time << " s; "
+             << " iterations, " << result.forward_runs << " forward runs"
+             << (report.exact_derivatives ?
+                   " (the Jacobian from the model's sensitivities)" :
+                   " (the Jacobian from central differences, in groups of " +
+                     std::to_string(report.n_groups) + " at a time)")
+             << ", " << report.wall_time << " s; "
              << (result.converged ? "converged" : "not converged") << ": "
              << result.termination << "\n";
 
@@ -564,11 +605,36 @@ namespace Spheroid
       // The scene's own errors (an entry out of range, plates that would
       // cross) end the fit at once, with the entry named.
       set_entry(prm, "", "Resume computation", "false");
+      bool with_sensitivities = false;
       {
         RunOptions check = options;
         check.verbose    = false;
         Simulator<dim> scene(prm, mpi_communicator, check);
+        with_sensitivities = fit.exact_derivatives &&
+                             scene.physics_model().provides_sensitivities();
       }
+      report.exact_derivatives = with_sensitivities;
+      if (with_sensitivities)
+        problem.evaluate_with_jacobian =
+          [&](const std::vector<double>        &x,
+              std::vector<double>              &r,
+              std::vector<std::vector<double>> &jacobian) {
+            ModelCurve model;
+            if (!runs.compute_with_sensitivities(x, model))
+              return false;
+            r = residuals(model, curve, report);
+            jacobian.assign(x.size(), {});
+            for (unsigned int k = 0; k < x.size(); ++k)
+              {
+                for (const double d : model.force_derivatives[k])
+                  jacobian[k].push_back(d / report.force_noise);
+                if (report.with_height)
+                  for (const double d : model.height_derivatives[k])
+                    jacobian[k].push_back(d / report.height_noise);
+              }
+            return true;
+          };
+
 
       std::string names;
       for (const std::string &name : fit.parameters)
@@ -578,7 +644,12 @@ namespace Spheroid
                   << curve.time.size() << " points, force noise "
                   << 1e6 * report.force_noise << " uN"
                   << (report.force_noise_estimated ? " (estimated)" : "")
-                  << "; " << report.n_groups << " forward run(s) at a time"
+                  << "; the Jacobian from "
+                  << (with_sensitivities ?
+                        std::string("the model's sensitivities") :
+                        "central differences, " +
+                          std::to_string(report.n_groups) +
+                          " forward run(s) at a time")
                   << std::endl;
       {
         // The starting point must run: a failure there is the scene's, not

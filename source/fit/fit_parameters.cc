@@ -72,6 +72,15 @@ namespace Spheroid
         "the runs of one Jacobian (one per parameter and direction) are "
         "computed concurrently, in groups of this size.");
       prm.declare_entry(
+        "Derivatives",
+        "automatic",
+        Selection("automatic|finite differences"),
+        "How the Jacobian is computed: automatic takes the model's exact "
+        "sensitivities where it has them (the solid with frictionless "
+        "plates: one forward run with one more back-substitution per "
+        "parameter and step) and central differences of forward runs "
+        "elsewhere; finite differences always takes the latter.");
+      prm.declare_entry(
         "Confidence intervals",
         "linearised",
         Selection("linearised|profile likelihood"),
@@ -101,6 +110,7 @@ namespace Spheroid
       ranks_per_run  = prm.get_integer("Ranks per forward run");
       profile_intervals =
         (prm.get("Confidence intervals") == "profile likelihood");
+      exact_derivatives = (prm.get("Derivatives") == "automatic");
       prm.leave_subsection();
       if (!active())
         return;

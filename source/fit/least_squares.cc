@@ -60,6 +60,26 @@ namespace Spheroid
               return true;
             }
 
+          if (want_jacobian && problem.evaluate_with_jacobian)
+            {
+              std::vector<double>              r;
+              std::vector<std::vector<double>> jacobian;
+              ++forward_runs;
+              if (!problem.evaluate_with_jacobian(physical(y), r, jacobian) ||
+                  r.size() != n)
+                return false;
+              std::copy(r.begin(), r.end(), residuals);
+              for (unsigned int i = 0; i < n; ++i)
+                for (unsigned int k = 0; k < p; ++k)
+                  jacobians[0][i * p + k] =
+                    (static_cast<int>(k) == held ? 0 :
+                                                   jacobian[k][i] * scale[k]);
+              cached_point = y;
+              cached_residuals.assign(residuals, residuals + n);
+              cached_jacobian.assign(jacobians[0], jacobians[0] + n * p);
+              return true;
+            }
+
           // The batch: the point, then for each parameter the points a
           // step above and below it that the bounds allow.
           std::vector<std::vector<double>> batch{physical(y)};

@@ -12,11 +12,17 @@ fits the three parameters, started twice off (18 kPa, 0.4, 20 s):
   profile/        (1 rank) Young's modulus and Alpha from the same data with
                   profile-likelihood intervals, which must hold the truth
                   and be within 25 % of the linearised widths;
+  fluid/          (2 ranks) the fluid's own run, noise-free: Young's
+                  modulus and Beta from 15 kPa and 0.3 within 1e-4, the
+                  Jacobian from central differences of forward runs in
+                  concurrent groups;
   microsquisher/  the same run as a Microsquisher export (ms, uN, um; the
                   plate driven by the exported tip travel), force and
                   height together (Fit height = true).
 
-Each fit must converge with every true value inside its 95 % interval,
+The solid's Jacobian comes from its exact sensitivities (Derivatives =
+automatic), on 2 ranks from the parallel computation.  Each fit must
+converge with every true value inside its 95 % interval,
 fit.csv must have the contract's header and one row per parameter, and the
 fitted run's statistics.csv must be there, with a parameters.prm that is
 the forward scene with the fitted values.
@@ -110,6 +116,55 @@ def check_fit(directory):
              (settings["Young's modulus"], rows["Young's modulus"][0]))
 
 
+FLUID_SCENE = """set Model = fluid
+set Dimension = 2
+subsection Geometry
+  set Shape = sphere
+  set Symmetry = axisymmetric
+  set Global refinement = 1
+end
+subsection Loading
+  set Compression time = 6
+  set Hold time = 2
+  set End time = 12
+end
+subsection Output
+  set Write fields = false
+end
+"""
+
+
+def check_fluid(spheroid, mpiexec, ranks, workdir):
+    """The fluid, whose Jacobian comes from central differences of forward
+    runs in concurrent groups: Young's modulus and Beta of its own
+    noise-free run, from 15 kPa and 0.3, within 1e-4."""
+    directory = os.path.join(workdir, "fluid")
+    os.makedirs(directory)
+    with open(os.path.join(directory, "scene.prm"), "w") as f:
+        f.write(FLUID_SCENE)
+    with open(os.path.join(directory, "truth.prm"), "w") as f:
+        f.write("include scene.prm\nset Output directory = truth\n")
+    run(spheroid, mpiexec, 1, directory, "truth.prm")
+    with open(os.path.join(directory, "fit.prm"), "w") as f:
+        f.write("include scene.prm\nset Output directory = output\n"
+                "subsection Material\n  set Young's modulus = 15e3\n"
+                "  set Beta = 0.3\nend\n"
+                "subsection Fit\n  set Measured data = truth/statistics.csv\n"
+                "  set Parameters = Young's modulus, Beta\nend\n")
+    print("fluid, Young's modulus and Beta, central differences:")
+    run(spheroid, mpiexec, ranks, directory, "fit.prm")
+    with open(os.path.join(directory, "output", "fit.csv")) as f:
+        rows = {r["parameter"]: float(r["value"]) for r in csv.DictReader(f)}
+    with open(os.path.join(directory, "output", "fit.txt")) as f:
+        report = f.read()
+    if "central differences, in groups of %d" % ranks not in report:
+        fail("the fluid's fit did not use concurrent central differences")
+    for name, true in (("Young's modulus", 9e3), ("Beta", 0.2)):
+        print("  %-16s %.8g, true %g" % (name, rows[name], true))
+        if abs(rows[name] / true - 1) > 1e-4:
+            fail("fluid %s: fitted %g, true %g" % (name, rows[name], true))
+
+
 def check_profile(spheroid, mpiexec, workdir):
     """Young's modulus and Alpha with Relaxation time at its true value,
     profile-likelihood intervals: they must hold the truth and, on this
@@ -179,6 +234,9 @@ def main():
 
     if ranks == 1:
         check_profile(spheroid, mpiexec, workdir)
+
+    if ranks > 1:
+        check_fluid(spheroid, mpiexec, ranks, workdir)
 
     directory = os.path.join(workdir, "microsquisher")
     os.makedirs(directory)

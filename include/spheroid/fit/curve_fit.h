@@ -33,6 +33,8 @@ namespace Spheroid
       std::vector<double> fitted_force, fitted_height;
       double              wall_time = 0; ///< [s]
       unsigned int        n_groups  = 1; ///< forward runs computed at once
+      /// The Jacobian from the model's sensitivities (else differences).
+      bool exact_derivatives = false;
     };
 
     /**

@@ -46,6 +46,9 @@ namespace Spheroid
       unsigned int ranks_per_run = 1;
       /// The intervals of fit.csv: profile likelihood instead of linearised.
       bool profile_intervals = false;
+      /// The model's exact sensitivities where it has them (automatic), or
+      /// always central differences of whole runs.
+      bool exact_derivatives = true;
     };
   } // namespace Fit
 } // namespace Spheroid

@@ -27,6 +27,14 @@ namespace Spheroid
       /// each trial value of each parameter).
       bool           profile_intervals = false;
       BatchEvaluator evaluate;
+      /// If set, the residuals and their Jacobian (jacobian[k][i] =
+      /// d residual_i / d parameter_k) from one run; false if it failed.
+      /// Used instead of differences of evaluate() wherever a Jacobian is
+      /// needed.
+      std::function<bool(const std::vector<double> &,
+                         std::vector<double> &,
+                         std::vector<std::vector<double>> &)>
+        evaluate_with_jacobian;
       /// Receives one line per iteration.
       std::function<void(const std::string &)> report;
     };
@@ -58,7 +66,8 @@ namespace Spheroid
     /**
      * Solves @p problem with Ceres' trust-region Levenberg-Marquardt method
      * within the bounds, the parameters scaled by their starting values,
-     * the Jacobian by central differences (one-sided at a bound).  The
+     * the Jacobian from evaluate_with_jacobian if given, else by central
+     * differences (one-sided at a bound).  The
      * covariance is s^2 (J^T J)^-1 at the optimum with s^2 the residual
      * variance, sum of squares / (n - p); the 95 % intervals take Student's
      * t with n - p degrees of freedom.  The profile-likelihood intervals
