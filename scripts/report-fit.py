@@ -5,7 +5,9 @@ Fits the synthetic-recovery scene of tests/fit/run_fit_test.py (an
 axisymmetric solid sphere, data of the program's own run with E0 = 9 kPa,
 alpha = 0.2, lambda1 = 10 s and 1 % noise on the force) with one, two and
 three parameters (Young's modulus; + Alpha; + Relaxation time), each from
-twice off, on 1 and on 2 MPI ranks, and writes to OUT/:
+twice off, with the Jacobian from the solid's exact sensitivities and from
+central differences of forward runs, on 1 and on 2 MPI ranks, and writes
+to OUT/:
   index.html         the report (figures beside it)
   cost.png           wall time and forward runs against the number of
                      parameters
@@ -73,8 +75,13 @@ def make_data(spheroid, out):
                                    noise.gauss(0, 0.01 * peak)))
 
 
-def fit(spheroid, out, parameters, ranks):
-    name = "p%d-ranks%d" % (len(parameters), ranks)
+DERIVATIVES = {"automatic": "sensitivities",
+               "finite differences": "central differences"}
+
+
+def fit(spheroid, out, parameters, ranks, derivatives):
+    name = "p%d-ranks%d-%s" % (len(parameters), ranks,
+                               derivatives.replace(" ", "-"))
     directory = os.path.join(out, name)
     os.makedirs(directory)
     for f in ("scene.prm", "measured.csv"):
@@ -87,7 +94,8 @@ def fit(spheroid, out, parameters, ranks):
         f.write("include scene.prm\nset Output directory = output\n"
                 "subsection Material\n" + material + "end\n"
                 "subsection Fit\n  set Measured data = measured.csv\n"
-                "  set Parameters = " + ", ".join(parameters) + "\nend\n")
+                "  set Parameters = " + ", ".join(parameters) + "\n"
+                "  set Derivatives = " + derivatives + "\nend\n")
     wall = run(spheroid, ranks, directory, "fit.prm")
     with open(os.path.join(directory, "output", "fit.txt")) as f:
         report = f.read()
@@ -95,6 +103,7 @@ def fit(spheroid, out, parameters, ranks):
     with open(os.path.join(directory, "output", "fit.csv")) as f:
         values = {r["parameter"]: r for r in csv.DictReader(f)}
     row = {"parameters": len(parameters), "ranks": ranks,
+           "Jacobian": DERIVATIVES[derivatives],
            "iterations": int(match.group(1)),
            "forward runs": int(match.group(2)), "wall [s]": wall,
            "wall per run [s]": wall / int(match.group(2))}
@@ -106,14 +115,19 @@ def fit(spheroid, out, parameters, ranks):
 
 
 def plot_cost(rows, out):
-    figure, (left, right) = plt.subplots(1, 2, figsize=(9, 3.6))
-    for ranks, marker in ((1, "o"), (2, "s")):
-        mine = [r for r in rows if r["ranks"] == ranks]
-        p = [r["parameters"] for r in mine]
-        left.plot(p, [r["wall [s]"] for r in mine], marker=marker,
-                  label="%d rank%s" % (ranks, "s" if ranks > 1 else ""))
-        right.plot(p, [r["forward runs"] for r in mine], marker=marker,
-                   label="%d rank%s" % (ranks, "s" if ranks > 1 else ""))
+    figure, (left, right) = plt.subplots(1, 2, figsize=(10, 3.8))
+    for jacobian, style in (("sensitivities", "-"),
+                            ("central differences", "--")):
+        for ranks, marker in ((1, "o"), (2, "s")):
+            mine = [r for r in rows
+                    if r["ranks"] == ranks and r["Jacobian"] == jacobian]
+            p = [r["parameters"] for r in mine]
+            label = "%s, %d rank%s" % (jacobian, ranks,
+                                       "s" if ranks > 1 else "")
+            left.plot(p, [r["wall [s]"] for r in mine], style, marker=marker,
+                      label=label)
+            right.plot(p, [r["forward runs"] for r in mine], style,
+                       marker=marker, label=label)
     left.set_xlabel("fitted parameters")
     left.set_ylabel("wall time of the fit [s]")
     right.set_xlabel("fitted parameters")
@@ -121,7 +135,7 @@ def plot_cost(rows, out):
     for axes in (left, right):
         axes.set_xticks([1, 2, 3])
         axes.grid(alpha=0.3)
-        axes.legend()
+        axes.legend(fontsize=8)
     figure.tight_layout()
     figure.savefig(os.path.join(out, "cost.png"), dpi=120)
     plt.close(figure)
@@ -167,15 +181,19 @@ def main():
 
     make_data(spheroid, runs)
     rows, three = [], None
-    for ranks in (1, 2):
-        for parameters in PARAMETER_SETS:
-            row, directory = fit(spheroid, runs, parameters, ranks)
-            rows.append(row)
-            if len(parameters) == 3 and ranks == 1:
-                three = directory
-            print("%d parameter(s), %d rank(s): %d forward runs, %.1f s" %
-                  (row["parameters"], ranks, row["forward runs"],
-                   row["wall [s]"]), flush=True)
+    for derivatives in DERIVATIVES:
+        for ranks in (1, 2):
+            for parameters in PARAMETER_SETS:
+                row, directory = fit(spheroid, runs, parameters, ranks,
+                                     derivatives)
+                rows.append(row)
+                if (len(parameters) == 3 and ranks == 1 and
+                        derivatives == "automatic"):
+                    three = directory
+                print("%d parameter(s), %d rank(s), %s: %d forward runs, "
+                      "%.1f s" % (row["parameters"], ranks, row["Jacobian"],
+                                  row["forward runs"], row["wall [s]"]),
+                      flush=True)
     plot_cost(rows, out)
     plot_curve(three, out)
     keys = list(rows[0].keys())
@@ -200,15 +218,18 @@ hold, slow release), its force curve computed with Young's modulus 9 kPa,
 Alpha 0.2 and Relaxation time 10 s plus Gaussian noise of 1 % of the peak
 force.  Fitted: Young's modulus; then with Alpha; then with Relaxation
 time, each started twice off (the others at their true values).  The
-Jacobian is made of central differences, 2 p + 1 forward runs; on 2 ranks
-two groups of one rank compute them concurrently.</p>
+Jacobian comes either from the solid's exact sensitivities (direct
+differentiation: one forward run that also back-substitutes once per
+parameter and step) or from central differences, 2 p + 1 forward runs,
+which on 2 ranks two groups of one rank compute concurrently.  The wall
+time per forward run shows what the sensitivities add to a run.</p>
 <h2>Cost</h2>
 <img src="cost.png" alt="wall time and forward runs against the number of
 parameters">
-{html_table(rows, ["parameters", "ranks", "iterations", "forward runs",
-                   "wall [s]", "wall per run [s]"])}
+{html_table(rows, ["parameters", "Jacobian", "ranks", "iterations",
+                   "forward runs", "wall [s]", "wall per run [s]"])}
 <h2>Values</h2>
-{html_table(rows, ["parameters", "ranks"] +
+{html_table(rows, ["parameters", "Jacobian", "ranks"] +
             [k for k in keys if k in PARAMETER_SETS[-1] or
              k.endswith("s.e.")])}
 <h2>The three-parameter fit</h2>
