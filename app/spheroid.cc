@@ -166,7 +166,8 @@ namespace
         if (is_root)
           std::cout << "Results: " << directory << "/fit.csv, " << directory
                     << "/fit.txt, " << directory
-                    << "/fit-curve.csv and the fitted run's " << directory
+                    << "/fit-curve.csv, " << directory
+                    << "/fit_history.csv and the fitted run's " << directory
                     << "/statistics.csv" << std::endl;
       }
     catch (const std::exception &error)

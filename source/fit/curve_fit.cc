@@ -388,6 +388,22 @@ namespace Spheroid
                       ExcMessage("Cannot write " + directory + "/fit.csv."));
         }
         {
+          std::ofstream history(directory + "/fit_history.csv");
+          history << "iteration,sum_of_squares,step_norm,step_accepted";
+          for (const std::string &name : report.names)
+            history << "," << name;
+          history << "\n" << std::setprecision(12);
+          for (const IterationRecord &record : result.history)
+            {
+              history << record.iteration << "," << record.sum_of_squares
+                      << "," << record.step_norm << ","
+                      << (record.accepted ? 1 : 0);
+              for (const double value : record.values)
+                history << "," << value;
+              history << "\n";
+            }
+        }
+        {
           std::ofstream curve_file(directory + "/fit-curve.csv");
           curve_file << "time,measured_force,fitted_force"
                      << (report.with_height ? ",measured_height,fitted_height" :

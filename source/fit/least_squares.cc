@@ -182,6 +182,11 @@ namespace Spheroid
         ceres::CallbackReturnType
         operator()(const ceres::IterationSummary &summary) override
         {
+          history.push_back({static_cast<unsigned int>(summary.iteration),
+                             2 * summary.cost,
+                             summary.step_norm,
+                             summary.step_is_successful,
+                             cost.physical(y)});
           if (problem.report)
             {
               std::ostringstream line;
@@ -197,6 +202,8 @@ namespace Spheroid
             }
           return ceres::SOLVER_CONTINUE;
         }
+
+        std::vector<IterationRecord> history;
 
       private:
         const LeastSquaresProblem &problem;
@@ -397,6 +404,7 @@ namespace Spheroid
       ceres::Solve(options, &ceres_problem, &summary);
 
       LeastSquaresResult result;
+      result.history        = progress.history;
       result.values         = cost->physical(y);
       result.iterations     = summary.iterations.size() - 1;
       result.converged      = (summary.termination_type == ceres::CONVERGENCE);

@@ -24,7 +24,8 @@ The solid's Jacobian comes from its exact sensitivities (Derivatives =
 automatic), on 2 ranks from the parallel computation.  Each fit must
 converge with every true value inside its 95 % interval,
 fit.csv must have the contract's header and one row per parameter, and the
-fitted run's statistics.csv must be there, with a parameters.prm that is
+fit_history.csv must list the iterations with a falling sum of squares,
+the fitted run's statistics.csv must be there, with a parameters.prm that is
 the forward scene with the fitted values.
 """
 import csv
@@ -101,6 +102,12 @@ def check_fit(directory):
                  (name, true, lower, upper))
         if not 0 < error < 0.2 * true:
             fail("%s: standard error %g" % (name, error))
+    with open(os.path.join(directory, "output", "fit_history.csv")) as f:
+        history = list(csv.DictReader(f))
+    if (not history or sorted(k for k in history[0] if k in TRUTH) !=
+            sorted(TRUTH) or float(history[-1]["sum_of_squares"]) >
+            float(history[0]["sum_of_squares"])):
+        fail("fit_history.csv: %s" % history[:2])
     if not os.path.exists(os.path.join(directory, "output", "statistics.csv")):
         fail("the fitted run's statistics.csv is missing")
     # The fitted run's parameters.prm is a forward scene with the values.

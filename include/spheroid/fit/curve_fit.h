@@ -44,7 +44,8 @@ namespace Spheroid
      * Ranks per forward run ranks computing the runs of a Jacobian
      * concurrently).  Afterwards the scene runs once more with the fitted
      * values and the file's own output settings, and rank 0 writes fit.csv,
-     * fit.txt and fit-curve.csv beside its statistics.csv.  Throws naming
+     * fit.txt, fit-curve.csv and fit_history.csv beside its
+     * statistics.csv.  Throws naming
      * the entry on bad input, and if the starting point's run fails.
      */
     template <int dim>

@@ -39,9 +39,20 @@ namespace Spheroid
       std::function<void(const std::string &)> report;
     };
 
+    /// One iteration of the optimiser.
+    struct IterationRecord
+    {
+      unsigned int        iteration      = 0;
+      double              sum_of_squares = 0;
+      double              step_norm      = 0; ///< of the scaled parameters
+      bool                accepted       = false;
+      std::vector<double> values; ///< the parameters after the iteration
+    };
+
     /// The optimum and what the Jacobian there says about it.
     struct LeastSquaresResult
     {
+      std::vector<IterationRecord> history;
       std::vector<double> values;
       /// Standard errors scaled by the residual variance; +inf where the
       /// data do not determine the parameter (a singular Jacobian).
