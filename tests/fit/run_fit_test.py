@@ -16,6 +16,7 @@ fits the three parameters, started twice off (18 kPa, 0.4, 20 s):
                   modulus and Beta from 15 kPa and 0.3 within 1e-4, the
                   Jacobian from central differences of forward runs in
                   concurrent groups;
+  report/         scripts/report-fit-result.py on the two solid fits below;
   microsquisher/  the same run as a Microsquisher export (ms, uN, um; the
                   plate driven by the exported tip travel), force and
                   height together (Fit height = true).
@@ -271,6 +272,25 @@ def main():
     if header != ("time,measured_force,fitted_force,measured_height,"
                   "fitted_height"):
         fail("fit-curve.csv header: " + header)
+
+    # The result page of the two fits side by side.
+    report = os.path.join(workdir, "report")
+    script = os.path.join(os.path.dirname(os.path.abspath(__file__)), "..",
+                          "..", "scripts", "report-fit-result.py")
+    subprocess.run([sys.executable, script,
+                    os.path.join(workdir, "statistics", "output"),
+                    os.path.join(workdir, "microsquisher", "output"),
+                    "--out", report], check=True, capture_output=True)
+    with open(os.path.join(report, "index.html")) as f:
+        page = f.read()
+    for text in ("solid (statistics)", "solid (microsquisher)",
+                 "Correlation of the estimates", "Which fit explains"):
+        if text not in page:
+            fail("the result page lacks '%s'" % text)
+    for name in ("force.png", "residuals.png", "height.png"):
+        if not os.path.getsize(os.path.join(report, name)) > 1000:
+            fail("the result page's %s is missing" % name)
+    print("result page: " + os.path.join(report, "index.html"))
 
 
 if __name__ == "__main__":
