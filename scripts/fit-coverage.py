@@ -33,23 +33,11 @@ def main():
     scene.run(spheroid, "mpiexec", 1, workdir, "truth.prm")
     with open(os.path.join(workdir, "truth", "statistics.csv")) as f:
         rows = list(csv.DictReader(f))
-    peak = max(float(r["force"]) for r in rows)
 
     covered = {name: 0 for name in scene.TRUTH}
     for seed in range(1, seeds + 1):
-        noise = random.Random(seed)
         directory = os.path.join(workdir, "seed-%d" % seed)
-        os.makedirs(directory)
-        shutil.copy(os.path.join(workdir, "scene.prm"), directory)
-        with open(os.path.join(directory, "measured.csv"), "w") as f:
-            f.write("time,force\n")
-            for r in rows:
-                f.write("%s,%.12g\n" % (r["time"], float(r["force"]) +
-                                       noise.gauss(0, 0.01 * peak)))
-        with open(os.path.join(directory, "fit.prm"), "w") as f:
-            f.write("include scene.prm\nset Output directory = output\n" +
-                    scene.START + "subsection Fit\n  set Measured data = "
-                    "measured.csv\nend\n")
+        scene.prepare_force_fit(workdir, directory, rows, random.Random(seed))
         scene.run(spheroid, "mpiexec", 1, directory, "fit.prm")
         with open(os.path.join(directory, "output", "fit.csv")) as f:
             fitted = {row["parameter"]: row for row in csv.DictReader(f)}

@@ -70,23 +70,28 @@ def column(rows, name, scale=1.0):
     return [scale * float(r[name]) for r in rows]
 
 
-def plot(fits, out):
-    t0 = column(fits[0]["curve"], "time")
+def plot_curves(fits, quantity, unit, scale, out):
+    """The measured and every fitted curve of @p quantity (force or
+    height) in OUT/QUANTITY.png."""
     figure, axes = plt.subplots(figsize=(7, 4))
-    axes.plot(t0, column(fits[0]["curve"], "measured_force", 1e6), "o",
-              markersize=3, color="gray", label="measured")
+    rows = fits[0]["curve"]
+    axes.plot(column(rows, "time"), column(rows, "measured_" + quantity, scale),
+              "o", markersize=3, color="gray", label="measured")
     for fit in fits:
         axes.plot(column(fit["curve"], "time"),
-                  column(fit["curve"], "fitted_force", 1e6), "-",
+                  column(fit["curve"], "fitted_" + quantity, scale), "-",
                   label=fit["label"])
     axes.set_xlabel("time [s]")
-    axes.set_ylabel("force [uN]")
+    axes.set_ylabel("%s [%s]" % (quantity, unit))
     axes.grid(alpha=0.3)
     axes.legend()
     figure.tight_layout()
-    figure.savefig(os.path.join(out, "force.png"), dpi=120)
+    figure.savefig(os.path.join(out, quantity + ".png"), dpi=120)
     plt.close(figure)
 
+
+def plot(fits, out):
+    plot_curves(fits, "force", "uN", 1e6, out)
     figure, axes = plt.subplots(figsize=(7, 3))
     for fit in fits:
         rows = fit["curve"]
@@ -105,21 +110,7 @@ def plot(fits, out):
 
     with_height = [f for f in fits if "fitted_height" in f["curve"][0]]
     if with_height:
-        figure, axes = plt.subplots(figsize=(7, 4))
-        rows = with_height[0]["curve"]
-        axes.plot(column(rows, "time"), column(rows, "measured_height", 1e6),
-                  "o", markersize=3, color="gray", label="measured")
-        for fit in with_height:
-            axes.plot(column(fit["curve"], "time"),
-                      column(fit["curve"], "fitted_height", 1e6), "-",
-                      label=fit["label"])
-        axes.set_xlabel("time [s]")
-        axes.set_ylabel("height [um]")
-        axes.grid(alpha=0.3)
-        axes.legend()
-        figure.tight_layout()
-        figure.savefig(os.path.join(out, "height.png"), dpi=120)
-        plt.close(figure)
+        plot_curves(with_height, "height", "um", 1e6, out)
     return bool(with_height)
 
 

@@ -81,6 +81,23 @@ def run(spheroid, mpiexec, ranks, directory, prm):
     return done.stdout
 
 
+def prepare_force_fit(workdir, directory, rows, noise):
+    """DIRECTORY with the scene, the truth's force (statistics rows @p rows)
+    with Gaussian noise of 1 % of its peak from @p noise as measured.csv,
+    and fit.prm fitting the three parameters from START."""
+    peak = max(float(r["force"]) for r in rows)
+    os.makedirs(directory)
+    shutil.copy(os.path.join(workdir, "scene.prm"), directory)
+    with open(os.path.join(directory, "measured.csv"), "w") as f:
+        f.write("time,force\n")
+        for r in rows:
+            f.write("%s,%.12g\n" % (r["time"], float(r["force"]) +
+                                   noise.gauss(0, 0.01 * peak)))
+    with open(os.path.join(directory, "fit.prm"), "w") as f:
+        f.write("include scene.prm\nset Output directory = output\n" + START +
+                "subsection Fit\n  set Measured data = measured.csv\nend\n")
+
+
 def check_fit(directory):
     with open(os.path.join(directory, "output", "fit.csv")) as f:
         lines = f.read().strip().split("\n")
@@ -226,16 +243,7 @@ def main():
     noise = random.Random(20261218)
 
     directory = os.path.join(workdir, "statistics")
-    os.makedirs(directory)
-    shutil.copy(os.path.join(workdir, "scene.prm"), directory)
-    with open(os.path.join(directory, "measured.csv"), "w") as f:
-        f.write("time,force\n")
-        for r in rows:
-            f.write("%s,%.12g\n" % (r["time"], float(r["force"]) +
-                                   noise.gauss(0, 0.01 * peak)))
-    with open(os.path.join(directory, "fit.prm"), "w") as f:
-        f.write("include scene.prm\nset Output directory = output\n" + START +
-                "subsection Fit\n  set Measured data = measured.csv\nend\n")
+    prepare_force_fit(workdir, directory, rows, noise)
     print("statistics.csv columns, force:")
     run(spheroid, mpiexec, ranks, directory, "fit.prm")
     check_fit(directory)
