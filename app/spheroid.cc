@@ -165,10 +165,9 @@ namespace
         Spheroid::Fit::run_fit<dim>(prm, MPI_COMM_WORLD);
         if (is_root)
           std::cout << "Results: " << directory << "/fit.csv, " << directory
-                    << "/fit.txt, " << directory
-                    << "/fit-curve.csv, " << directory
-                    << "/fit_history.csv and the fitted run's " << directory
-                    << "/statistics.csv" << std::endl;
+                    << "/fit.txt, " << directory << "/fit-curve.csv, "
+                    << directory << "/fit_history.csv and the fitted run's "
+                    << directory << "/statistics.csv" << std::endl;
       }
     catch (const std::exception &error)
       {

@@ -395,9 +395,8 @@ namespace Spheroid
           history << "\n" << std::setprecision(12);
           for (const IterationRecord &record : result.history)
             {
-              history << record.iteration << "," << record.sum_of_squares
-                      << "," << record.step_norm << ","
-                      << (record.accepted ? 1 : 0);
+              history << record.iteration << "," << record.sum_of_squares << ","
+                      << record.step_norm << "," << (record.accepted ? 1 : 0);
               for (const double value : record.values)
                 history << "," << value;
               history << "\n";

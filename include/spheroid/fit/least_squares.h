@@ -53,7 +53,7 @@ namespace Spheroid
     struct LeastSquaresResult
     {
       std::vector<IterationRecord> history;
-      std::vector<double> values;
+      std::vector<double>          values;
       /// Standard errors scaled by the residual variance; +inf where the
       /// data do not determine the parameter (a singular Jacobian).
       std::vector<double> standard_errors;
