@@ -5,8 +5,7 @@
 #include <deal.II/base/parameter_handler.h>
 
 #include <spheroid/fit/fit_parameters.h>
-#include <spheroid/fit/least_squares.h>
-#include <spheroid/fit/measured_curve.h>
+#include <spheroid/fit/fit_report.h>
 
 #include <string>
 #include <vector>
@@ -18,24 +17,6 @@ namespace Spheroid
     /// Whether the parameters in @p prm make the run a fit.
     bool
     is_fit(dealii::ParameterHandler &prm);
-
-    /// A finished fit, as fit.csv and fit.txt report it.
-    struct FitReport
-    {
-      std::vector<std::string> names;
-      LeastSquaresResult       result;
-      MeasuredCurve            curve;
-      bool                     with_height = false;
-      double                   force_noise = 0, height_noise = 0;
-      bool                     force_noise_estimated  = false;
-      bool                     height_noise_estimated = false;
-      /// The fitted model at the measured times [N], [m].
-      std::vector<double> fitted_force, fitted_height;
-      double              wall_time = 0; ///< [s]
-      unsigned int        n_groups  = 1; ///< forward runs computed at once
-      /// The Jacobian from the model's sensitivities (else differences).
-      bool exact_derivatives = false;
-    };
 
     /**
      * The fit of the Material entries that subsection Fit names to its
