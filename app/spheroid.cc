@@ -54,6 +54,12 @@ namespace
     "output) and, with Checkpointing/Steps between checkpoints > 0, a\n"
     "checkpoint that Resume computation = auto | true continues from.\n"
     "\n"
+    "With subsection Fit (Measured data = a CSV of time, force[, height] or\n"
+    "a Microsquisher export) the run is a fit of Material entries to the\n"
+    "measured curve: fit.csv (parameter, value, standard error, 95 %\n"
+    "interval), fit.txt, fit-curve.csv, fit_history.csv and a forward run\n"
+    "with the fitted values (doc/fitting.md).\n"
+    "\n"
     "The columns of statistics.csv:\n";
 
   /// The usage text with the documentation of every statistics column.
