@@ -78,7 +78,8 @@ namespace Spheroid
     material.parse_parameters(prm);
     physics.parse_parameters(prm);
     schedule.parse_parameters(prm);
-    if (!options.travel_times.empty())
+    measured_travel = !options.travel_times.empty();
+    if (measured_travel)
       schedule.follow_measured_travel(options.travel_times,
                                       options.travel_approach);
     geometry.parse_parameters(prm);
@@ -160,7 +161,9 @@ namespace Spheroid
     const double max_approach =
       schedule.plate_speed * schedule.compression_time;
     AssertThrow(max_approach < 0.95 * geometry.initial_height(),
-                ExcMessage("Loading: Plate speed * Compression time = " +
+                ExcMessage((measured_travel ?
+                              "Fit/Measured data: the tip travel of " :
+                              "Loading: Plate speed * Compression time = ") +
                            std::to_string(max_approach) +
                            " m would squeeze the sample (height " +
                            std::to_string(geometry.initial_height()) +

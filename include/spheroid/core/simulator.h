@@ -157,9 +157,13 @@ namespace Spheroid
     /// Where the time loop is.
     RunState state;
     /// Wall time of the runs that this one continues [s].
-    double                           earlier_wall_time  = 0;
+    double earlier_wall_time = 0;
+    /// The model keeps sensitivities (RunOptions): one row of
+    /// sensitivity_table per statistics row.
     bool                             with_sensitivities = false;
     std::vector<std::vector<double>> sensitivity_table;
+    /// The upper plate follows a measured travel (RunOptions).
+    bool measured_travel = false;
   };
 } // namespace Spheroid
 
