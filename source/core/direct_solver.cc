@@ -1,6 +1,7 @@
 #include <deal.II/base/exceptions.h>
 
 #include <spheroid/core/direct_solver.h>
+#include <spheroid/core/solve_failure.h>
 
 #include <deal.II/base/mpi.h>
 
@@ -137,19 +138,20 @@ namespace Spheroid
               mumps->SetICNTL(7, 1);
               mumps->SetOrdering(pivot_order.data());
             }
-        AssertThrow(solver->SymbolicFactorization() == 0,
-                    ExcMessage("Symbolic factorisation failed."));
+        if (solver->SymbolicFactorization() != 0)
+          throw SolveFailure(solver_name + ": symbolic factorisation failed.");
         bound_matrix = &matrix;
         bound_x      = &x;
         bound_rhs    = &rhs;
       }
     if (refactorise || !factorised)
       {
-        AssertThrow(solver->NumericFactorization() == 0,
-                    ExcMessage("Numeric factorisation failed (singular "
-                               "matrix?)."));
+        if (solver->NumericFactorization() != 0)
+          throw SolveFailure(solver_name + ": numeric factorisation failed "
+                                           "(singular matrix?).");
         factorised = true;
       }
-    AssertThrow(solver->Solve() == 0, ExcMessage("Direct solve failed."));
+    if (solver->Solve() != 0)
+      throw SolveFailure(solver_name + ": the solve failed.");
   }
 } // namespace Spheroid

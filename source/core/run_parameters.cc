@@ -1,3 +1,4 @@
+#include <spheroid/core/model_registry.h>
 #include <spheroid/core/run_parameters.h>
 
 namespace Spheroid
@@ -6,13 +7,14 @@ namespace Spheroid
   RunParameters::declare_parameters(dealii::ParameterHandler &prm)
   {
     using namespace dealii::Patterns;
-    prm.declare_entry(
-      "Model",
-      "solid",
-      Selection("solid|fluid"),
-      "Physics model: solid (finite-strain viscoelastic solid, "
-      "Lagrangian) or fluid (Eulerian viscoelastic fluid with a "
-      "free surface).");
+    std::string names, help = "Physics model:";
+    for (const ModelRegistry::Entry &entry : ModelRegistry::models())
+      {
+        names += (names.empty() ? "" : "|") + entry.name;
+        help += (names == entry.name ? " " : ", ") + entry.name + " (" +
+                entry.description + ")";
+      }
+    prm.declare_entry("Model", "solid", Selection(names), help + ".");
     prm.declare_entry("Dimension",
                       "3",
                       Integer(2, 3),

@@ -1,9 +1,10 @@
 #include <deal.II/base/mpi.h>
+#include <deal.II/lac/solver_control.h>
 
 #include <spheroid/core/simulator.h>
+#include <spheroid/core/model_registry.h>
+#include <spheroid/core/solve_failure.h>
 #include <spheroid/fit/fit_parameters.h>
-#include <spheroid/fluid/fluid_model.h>
-#include <spheroid/solid/solid_model.h>
 
 #include <cmath>
 #include <filesystem>
@@ -25,8 +26,7 @@ namespace Spheroid
     MaterialParameters::declare_parameters(prm);
     PhysicsParameters::declare_parameters(prm);
     IO::FieldOutput::declare_parameters(prm);
-    Solid::SolidModel<3>::declare_parameters(prm);
-    Fluid::FluidModel<3>::declare_parameters(prm);
+    ModelRegistry::declare_parameters(prm);
     Fit::FitParameters::declare_parameters(prm);
   }
 
@@ -130,10 +130,7 @@ namespace Spheroid
                                          pcout};
     try
       {
-        if (run_parameters.model == "fluid")
-          model = std::make_unique<Fluid::FluidModel<dim>>(context, prm);
-        else
-          model = std::make_unique<Solid::SolidModel<dim>>(context, prm);
+        model = ModelRegistry::create<dim>(run_parameters.model, context, prm);
         if (!options.sensitivities.empty())
           {
             model->enable_sensitivities(options.sensitivities);
@@ -169,44 +166,11 @@ namespace Spheroid
                            std::to_string(geometry.initial_height()) +
                            " m) flat; keep it below 95 % of the height."));
     AssertThrow(run_parameters.dimension == dim, ExcInternalError());
-    AssertThrow(physics.surface_tension == 0 || run_parameters.model == "fluid",
-                ExcMessage("Physics/Surface tension: the solid model has no "
-                           "surface tension; set it to 0 or use Model = "
-                           "fluid."));
-    AssertThrow(!physics.inertia || run_parameters.model == "fluid",
-                ExcMessage("Physics/Inertia: the solid model is "
-                           "quasi-static; set it to false or use Model = "
-                           "fluid."));
-    AssertThrow(geometry.shape != Geometry::Shape::ellipsoid ||
-                  run_parameters.model == "fluid",
-                ExcMessage("Geometry/Shape = ellipsoid: the solid model "
-                           "meshes spheres, cylinders and cubes only; use "
-                           "Model = fluid."));
-    if (physics.has_net_weight())
-      {
-        AssertThrow(!geometry.is_reduced(),
-                    ExcMessage("Physics/Gravity: a sample with a net weight "
-                               "is not symmetric about its mid-plane; use "
-                               "Geometry/Symmetry = axisymmetric or full "
-                               "instead of octant."));
-        // The fluid's sample sinks through the ambient medium instead, if
-        // inertia gives the flow a frame: with creeping flow and only open
-        // (traction-free) box faces left, the whole box may move.
-        AssertThrow(schedule.release != Loading::Release::instantaneous ||
-                      run_parameters.model == "fluid",
-                    ExcMessage("Physics/Gravity: with Loading/Release = "
-                               "instantaneous no plate is left to carry the "
-                               "solid sample's weight; use slow or none, or "
-                               "equal densities."));
-        AssertThrow(schedule.release != Loading::Release::instantaneous ||
-                      physics.inertia,
-                    ExcMessage("Physics/Gravity: with Loading/Release = "
-                               "instantaneous and creeping flow nothing "
-                               "holds the box's content once the plates are "
-                               "gone (its faces are open); set "
-                               "Physics/Inertia = true, use slow or none, or "
-                               "equal densities."));
-      }
+    AssertThrow(!physics.has_net_weight() || !geometry.is_reduced(),
+                ExcMessage("Physics/Gravity: a sample with a net weight "
+                           "is not symmetric about its mid-plane; use "
+                           "Geometry/Symmetry = axisymmetric or full "
+                           "instead of octant."));
   }
 
 
@@ -295,11 +259,7 @@ namespace Spheroid
   Simulator<dim>::setup()
   {
     TimerOutput::Scope scope(*timer, "setup");
-    // The solid lives on the sample, the fluid on a box around it.
-    if (run_parameters.model == "fluid")
-      geometry.create_box_mesh(triangulation);
-    else
-      geometry.create_sample_mesh(triangulation);
+    model->create_mesh(true);
     model->setup();
   }
 
@@ -310,11 +270,7 @@ namespace Spheroid
   Simulator<dim>::resume()
   {
     TimerOutput::Scope scope(*timer, "setup");
-    // The saved mesh is loaded into its coarse mesh (with the manifolds).
-    if (run_parameters.model == "fluid")
-      geometry.create_box_mesh(triangulation, false);
-    else
-      geometry.create_sample_mesh(triangulation, false);
+    model->create_mesh(false);
     triangulation.load(checkpoint_contents->mesh_file);
     model->resume(checkpoint_contents->rank_state);
 
@@ -418,12 +374,17 @@ namespace Spheroid
           {
             status = model->solve_time_step(t, t_new);
           }
-        catch (const std::exception &e)
+        catch (const SolveFailure &e)
           {
-            // A failing linear solver is treated like a diverging Newton
-            // iteration: cut the step.
+            // Like a diverging Newton iteration: a shorter step may do.
             status.converged = false;
             status.summary   = std::string("solver failure: ") + e.what();
+          }
+        catch (const dealii::SolverControl::NoConvergence &e)
+          {
+            status.converged = false;
+            status.summary   = "the linear solver did not converge (" +
+                             std::to_string(e.last_step) + " iterations)";
           }
 
         if (!status.converged)

@@ -1,6 +1,7 @@
 #include <deal.II/base/exceptions.h>
 #include <deal.II/base/utilities.h>
 
+#include <spheroid/core/model_registry.h>
 #include <spheroid/fit/fit_parameters.h>
 
 #include <algorithm>
@@ -98,7 +99,7 @@ namespace Spheroid
     void
     FitParameters::parse_parameters(dealii::ParameterHandler &prm)
     {
-      const bool is_fluid = (prm.get("Model") == "fluid");
+      const ModelRegistry::Entry &model = ModelRegistry::find(prm.get("Model"));
       prm.enter_subsection("Fit");
       measured_data = dealii::Utilities::trim(prm.get("Measured data"));
       parameters =
@@ -122,11 +123,25 @@ namespace Spheroid
         AssertThrow(std::find(p + 1, parameters.end(), *p) == parameters.end(),
                     dealii::ExcMessage("Fit/Parameters: " + *p +
                                        " is named twice."));
-      AssertThrow(is_fluid ||
-                    std::find(parameters.begin(), parameters.end(), "Beta") ==
-                      parameters.end(),
-                  dealii::ExcMessage("Fit/Parameters: Beta belongs to the "
-                                     "fluid model; the solid has no Beta."));
+      for (const std::string &name : parameters)
+        if (std::find(model.material_entries.begin(),
+                      model.material_entries.end(),
+                      name) == model.material_entries.end())
+          {
+            std::string users;
+            for (const ModelRegistry::Entry &other : ModelRegistry::models())
+              if (std::find(other.material_entries.begin(),
+                            other.material_entries.end(),
+                            name) != other.material_entries.end())
+                users += (users.empty() ? "" : " and ") + other.name;
+            AssertThrow(false,
+                        dealii::ExcMessage(
+                          "Fit/Parameters: " + name +
+                          (users.empty() ?
+                             " is not an entry of subsection Material." :
+                             " belongs to the " + users + " model; the " +
+                               model.name + " model does not use it.")));
+          }
       prm.enter_subsection("Material");
       const bool prony =
         !dealii::Utilities::trim(prm.get("Prony series")).empty();

@@ -13,6 +13,7 @@
 #include <deal.II/numerics/vector_tools.h>
 
 #include <spheroid/core/dof_numbering.h>
+#include <spheroid/core/model_registry.h>
 #include <spheroid/fluid/fluid_model.h>
 #include <spheroid/io/cell_table.h>
 
@@ -231,6 +232,27 @@ namespace Spheroid
                   ExcMessage("Fluid solver/Stokes solver = iterative needs "
                              "Fluid solver/Pressure element = discontinuous "
                              "linear."));
+      // With creeping flow and only open (traction-free) box faces left, the
+      // whole box's content could move; inertia gives the flow a frame.
+      AssertThrow(!context.physics.has_net_weight() ||
+                    context.schedule.release !=
+                      Loading::Release::instantaneous ||
+                    context.physics.inertia,
+                  ExcMessage("Physics/Gravity: with Loading/Release = "
+                             "instantaneous and creeping flow nothing "
+                             "holds the box's content once the plates are "
+                             "gone (its faces are open); set "
+                             "Physics/Inertia = true, use slow or none, or "
+                             "equal densities."));
+    }
+
+
+
+    template <int dim>
+    void
+    FluidModel<dim>::create_mesh(const bool refine)
+    {
+      context.geometry.create_box_mesh(context.triangulation, refine);
     }
 
 
@@ -743,5 +765,13 @@ namespace Spheroid
 
     template class FluidModel<2>;
     template class FluidModel<3>;
+
+    namespace
+    {
+      const ModelRegistration<FluidModel> registration(
+        "fluid",
+        "Eulerian viscoelastic fluid with a free surface",
+        {"Young's modulus", "Alpha", "Relaxation time", "Beta"});
+    }
   } // namespace Fluid
 } // namespace Spheroid

@@ -12,6 +12,7 @@
 #include <deal.II/numerics/data_postprocessor.h>
 
 #include <spheroid/core/dof_numbering.h>
+#include <spheroid/core/model_registry.h>
 #include <spheroid/io/cell_table.h>
 #include <spheroid/solid/solid_model.h>
 
@@ -128,6 +129,35 @@ namespace Spheroid
         std::pow(R, context.geometry.force_is_per_unit_depth() ? 1 : 2);
       pressure_residual_scale =
         context.material.instantaneous_shear_modulus() / R;
+
+      AssertThrow(context.physics.surface_tension == 0,
+                  ExcMessage("Physics/Surface tension: the solid model has no "
+                             "surface tension; set it to 0 or use Model = "
+                             "fluid."));
+      AssertThrow(!context.physics.inertia,
+                  ExcMessage("Physics/Inertia: the solid model is "
+                             "quasi-static; set it to false or use Model = "
+                             "fluid."));
+      AssertThrow(context.geometry.shape != Geometry::Shape::ellipsoid,
+                  ExcMessage("Geometry/Shape = ellipsoid: the solid model "
+                             "meshes spheres, cylinders and cubes only; use "
+                             "Model = fluid."));
+      AssertThrow(!context.physics.has_net_weight() ||
+                    context.schedule.release !=
+                      Loading::Release::instantaneous,
+                  ExcMessage("Physics/Gravity: with Loading/Release = "
+                             "instantaneous no plate is left to carry the "
+                             "solid sample's weight; use slow or none, or "
+                             "equal densities."));
+    }
+
+
+
+    template <int dim>
+    void
+    SolidModel<dim>::create_mesh(const bool refine)
+    {
+      context.geometry.create_sample_mesh(context.triangulation, refine);
     }
 
 
@@ -670,5 +700,17 @@ namespace Spheroid
 
     template class SolidModel<2>;
     template class SolidModel<3>;
+
+    namespace
+    {
+      const ModelRegistration<SolidModel> registration(
+        "solid",
+        "finite-strain viscoelastic solid, Lagrangian",
+        {"Young's modulus",
+         "Poisson's ratio",
+         "Alpha",
+         "Relaxation time",
+         "Prony series"});
+    }
   } // namespace Solid
 } // namespace Spheroid

@@ -21,10 +21,16 @@ namespace Spheroid
   };
 
   /**
-   * The interface through which the Simulator drives a physics model (the
-   * solid now, the fluid later).  The simulator owns time, mesh, statistics,
-   * output and the timer; a model owns its unknowns and history, and sees
-   * the rest only through the read-only SimulationContext.
+   * The interface through which the Simulator drives a physics model (see
+   * ModelRegistry for how a model makes itself known).  The simulator owns
+   * time, the triangulation, statistics, output and the timer; a model owns
+   * its unknowns and history, builds its own mesh in the triangulation, checks
+   * in its constructor the entries it cannot honour, and sees the rest only
+   * through the read-only SimulationContext.
+   *
+   * Errors: a model throws SolveFailure when a solve fails in a way a shorter
+   * step may cure (the time loop then cuts the step) and any other exception
+   * for an error of the input or the set-up (the run ends with its message).
    */
   template <int dim>
   class PhysicsModel
@@ -32,8 +38,15 @@ namespace Spheroid
   public:
     virtual ~PhysicsModel() = default;
 
-    /// Distributes DoFs and sets up the state at t = 0 on the mesh that the
-    /// simulator has made.
+    /// Builds the model's mesh in the context's triangulation (the solid
+    /// meshes the sample, the fluid a box around it).  With @p refine false
+    /// only the coarse mesh and its manifolds, into which the simulator
+    /// loads a checkpoint's mesh.
+    virtual void
+    create_mesh(const bool refine) = 0;
+
+    /// Distributes DoFs and sets up the state at t = 0 on the mesh of
+    /// create_mesh().
     virtual void
     setup() = 0;
 
@@ -71,7 +84,7 @@ namespace Spheroid
     detach_checkpoint_data() = 0;
 
     /// Instead of setup(), after the simulator has loaded the mesh of a
-    /// checkpoint: sets up on it and restores the accepted state from the
+    /// checkpoint into the coarse mesh of create_mesh(false): sets up on it and restores the accepted state from the
     /// data attached to the mesh and from @p rank_state (what
     /// detach_checkpoint_data() returned on this rank).
     virtual void

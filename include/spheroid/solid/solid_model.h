@@ -93,6 +93,8 @@ namespace Spheroid
       declare_parameters(dealii::ParameterHandler &prm);
 
       void
+      create_mesh(const bool refine) override;
+      void
       setup() override;
       StepStatus
       solve_time_step(const double t_old, const double t_new) override;
