@@ -1,3 +1,5 @@
+#include <deal.II/base/mpi.h>
+
 #include <spheroid/contact/plate_contact.h>
 
 namespace Spheroid
@@ -12,11 +14,28 @@ namespace Spheroid
                            const double              normal_penalty,
                            const Friction            friction)
     {
+      if (plate.penetration(x) > 0)
+        return held_contact_response(
+          plate, x, anchor, normal_penalty, friction);
       ContactResponse<dim> response;
       response.penetration = plate.penetration(x);
-      response.in_contact  = (response.penetration > 0);
-      if (!response.in_contact)
-        return response;
+      response.in_contact  = false;
+      return response;
+    }
+
+
+
+    template <int dim>
+    ContactResponse<dim>
+    held_contact_response(const RigidPlate         &plate,
+                          const dealii::Point<dim> &x,
+                          const dealii::Point<dim> &anchor,
+                          const double              normal_penalty,
+                          const Friction            friction)
+    {
+      ContactResponse<dim> response;
+      response.penetration = plate.penetration(x);
+      response.in_contact  = true;
 
       // The plate pushes the point back along -side * e_vertical.
       const unsigned int vertical = dim - 1;
@@ -73,6 +92,29 @@ namespace Spheroid
 
 
 
+    PlateForces
+    PlateForces::summed(const MPI_Comm comm) const
+    {
+      PlateForces sum;
+      sum.upper = dealii::Utilities::MPI::sum(upper, comm);
+      sum.lower = dealii::Utilities::MPI::sum(lower, comm);
+      return sum;
+    }
+
+
+
+    template ContactResponse<2>
+    held_contact_response(const RigidPlate &,
+                          const dealii::Point<2> &,
+                          const dealii::Point<2> &,
+                          double,
+                          Friction);
+    template ContactResponse<3>
+    held_contact_response(const RigidPlate &,
+                          const dealii::Point<3> &,
+                          const dealii::Point<3> &,
+                          double,
+                          Friction);
     template ContactResponse<2>
     plate_contact_response(const RigidPlate &,
                            const dealii::Point<2> &,

@@ -24,13 +24,11 @@ namespace Spheroid
   ModelRegistry::add(Entry entry)
   {
     auto &models = registered_models();
-    AssertThrow(std::none_of(models.begin(),
-                             models.end(),
-                             [&](const Entry &e) {
-                               return e.name == entry.name;
-                             }),
-                dealii::ExcMessage("Two models are registered as " +
-                                   entry.name + "."));
+    AssertThrow(
+      std::none_of(models.begin(),
+                   models.end(),
+                   [&](const Entry &e) { return e.name == entry.name; }),
+      dealii::ExcMessage("Two models are registered as " + entry.name + "."));
     models.push_back(std::move(entry));
     std::sort(models.begin(), models.end(), [](const Entry &a, const Entry &b) {
       return a.name < b.name;

@@ -1,8 +1,8 @@
 #include <deal.II/base/mpi.h>
 #include <deal.II/lac/solver_control.h>
 
-#include <spheroid/core/simulator.h>
 #include <spheroid/core/model_registry.h>
+#include <spheroid/core/simulator.h>
 #include <spheroid/core/solve_failure.h>
 #include <spheroid/fit/fit_parameters.h>
 

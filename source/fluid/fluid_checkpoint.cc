@@ -68,7 +68,7 @@ namespace Spheroid
       const std::vector<Vector *> scalars = scalar_field_vectors(fields);
       scalar_checkpoint_transfer =
         std::make_unique<parallel::distributed::SolutionTransfer<dim, Vector>>(
-          scalar_dof_handler);
+          scalar_space.dof_handler());
       scalar_checkpoint_transfer->prepare_for_serialization(
         std::vector<const Vector *>(scalars.begin(), scalars.end()));
       flow_checkpoint_transfer =
@@ -87,13 +87,13 @@ namespace Spheroid
       scalar_checkpoint_transfer.reset();
       flow_checkpoint_transfer.reset();
       FluidRankState<dim> state;
-      state.initial_volume = initial_volume;
+      state.initial_volume = interface.get_target_volume();
       state.base_level     = base_level;
       state.first_set_held = first_set_held;
       for (unsigned int k = 0; k < 2; ++k)
         {
-          state.contact_points[k] = last_contact_set[k].stored_points();
-          state.contact_pushed[k] = last_contact_set[k].stored_pushed();
+          state.contact_points[k] = active_set.memory()[k].stored_points();
+          state.contact_pushed[k] = active_set.memory()[k].stored_pushed();
         }
       const std::vector<char> bytes = Utilities::pack(state, false);
       return std::string(bytes.begin(), bytes.end());
@@ -114,8 +114,8 @@ namespace Spheroid
       law.set_time_step(context.run.time_step);
 
       // The same order as in attach_checkpoint_data().
-      deserialize_fields(scalar_dof_handler,
-                         scalar_owned,
+      deserialize_fields(scalar_space.dof_handler(),
+                         scalar_space.owned(),
                          scalar_field_vectors(fields),
                          context.mpi_communicator);
       deserialize_fields(flow_dof_handler,
@@ -124,11 +124,11 @@ namespace Spheroid
                                                &old_flow_solution},
                          context.mpi_communicator);
 
-      initial_volume = state.initial_volume;
+      interface.set_target_volume(state.initial_volume);
       first_set_held = state.first_set_held;
       for (unsigned int k = 0; k < 2; ++k)
-        last_contact_set[k].remember(state.contact_points[k],
-                                     state.contact_pushed[k]);
+        active_set.memory()[k].remember(state.contact_points[k],
+                                        state.contact_pushed[k]);
       context.pcout << "fluid model: "
                     << context.triangulation.n_global_active_cells()
                     << " cells, " << flow_dof_handler.n_dofs()

@@ -3,9 +3,7 @@
 // The tensors are fields on the whole box, but only the sample's values
 // mean anything.  If the ambient nodes kept the tensors at rest, the fields
 // would jump at the surface, and the transport would carry that jump with
-// the moving surface and smear it, a little every step, into the sample
-// (on the homogeneous cylinder that cost 0.7 % of the hold force on cells
-// of R/16, doc/fluid-model.md).
+// the moving surface and smear it, a little every step, into the sample.
 // So after each step every node outside the sample takes the tensors of the
 // nearest sample node of a cut cell: a constant continuation along the
 // surface's normal, as level-set methods do for the velocity.
@@ -51,7 +49,8 @@ namespace Spheroid
       // The sample's vertices of the cells the surface cuts, each listed by
       // the rank that owns it (its cut cells may be ghosts there).
       std::map<types::global_dof_index, Point<dim>> sources;
-      for (const auto &cell : scalar_dof_handler.active_cell_iterators())
+      for (const auto &cell :
+           scalar_space.dof_handler().active_cell_iterators())
         if (!cell->is_artificial())
           {
             const auto [lowest, highest] = vertex_range<dim>(cell, f.level_set);
@@ -61,7 +60,8 @@ namespace Spheroid
               {
                 const types::global_dof_index dof =
                   cell->vertex_dof_index(v, 0);
-                if (scalar_owned.is_element(dof) && f.level_set(dof) < 0)
+                if (scalar_space.owned().is_element(dof) &&
+                    f.level_set(dof) < 0)
                   sources.emplace(dof, cell->vertex(v));
               }
           }
@@ -96,14 +96,14 @@ namespace Spheroid
       std::vector<Vector> extended(n_fields);
       for (unsigned int k = 0; k < n_fields; ++k)
         {
-          extended[k].reinit(scalar_owned, comm);
+          extended[k].reinit(scalar_space.owned(), comm);
           extended[k] = *tensor_fields[k];
         }
       // On a structured mesh a node often has several nearest sources at
       // the same distance: they are averaged, so that the result does not
       // depend on the order of the points (nor on the partition).
       std::vector<std::size_t> nearest;
-      for (const auto &[dof, x] : scalar_dof_positions)
+      for (const auto &[dof, x] : scalar_space.owned_dof_positions())
         if (f.level_set(dof) >= 0)
           {
             nearest.clear();
@@ -127,7 +127,7 @@ namespace Spheroid
       for (unsigned int k = 0; k < n_fields; ++k)
         {
           extended[k].compress(VectorOperation::insert);
-          scalar_constraints.distribute(extended[k]);
+          scalar_space.constraints().distribute(extended[k]);
           *tensor_fields[k] = extended[k];
         }
     }

@@ -63,7 +63,7 @@ namespace Spheroid
                                 update_values | update_gradients |
                                   update_quadrature_points | update_JxW_values);
       FEValues<dim>                    scalar_values(mapping,
-                                  scalar_fe,
+                                  scalar_space.fe(),
                                   quadrature,
                                   update_values);
       const unsigned int               n_q    = quadrature.size();
@@ -108,13 +108,14 @@ namespace Spheroid
       // (The generator keeps references: the collection must outlive it.)
       const hp::QCollection<1>                      surface_rule(QGauss<1>(3));
       NonMatching::DiscreteQuadratureGenerator<dim> surface_generator(
-        surface_rule, scalar_dof_handler, transported.level_set);
+        surface_rule, scalar_space.dof_handler(), transported.level_set);
 
       for (const auto &cell : flow_dof_handler.active_cell_iterators())
         if (cell->is_locally_owned())
           {
             flow_values.reinit(cell);
-            const auto scalar_cell = same_cell<dim>(cell, scalar_dof_handler);
+            const auto scalar_cell =
+              same_cell<dim>(cell, scalar_space.dof_handler());
             scalar_values.reinit(scalar_cell);
             scalars.evaluate(scalar_values, transported);
             if (inertia)
@@ -240,7 +241,8 @@ namespace Spheroid
                         }
                   }
               }
-            if (surface_tension != 0 && is_cut(scalar_cell))
+            if (surface_tension != 0 &&
+                LevelSet<dim>::cuts(scalar_cell, transported.level_set))
               {
                 surface_generator.generate(cell);
                 const NonMatching::ImmersedSurfaceQuadrature<dim> &surface =
@@ -309,12 +311,7 @@ namespace Spheroid
       flow_rhs.compress(VectorOperation::insert);
       // (The ambient parts follow from the final iterate.)
       measures = FlowMeasures();
-      if (first_iterate)
-        {
-          contact_set.clear();
-          contact_points.clear();
-          contact_sides.clear();
-        }
+      active_set.begin_iterate(first_iterate);
       if (plates.plates.empty())
         return;
 
@@ -327,10 +324,12 @@ namespace Spheroid
       // (The generator keeps references: the collection must outlive it.)
       const hp::QCollection<1>                      surface_rule(QGauss<1>(3));
       NonMatching::DiscreteQuadratureGenerator<dim> surface_generator(
-        surface_rule, scalar_dof_handler, transported.level_set);
+        surface_rule, scalar_space.dof_handler(), transported.level_set);
       for (const auto &cell : flow_dof_handler.active_cell_iterators())
         if (cell->is_locally_owned() &&
-            is_cut(same_cell<dim>(cell, scalar_dof_handler)))
+            LevelSet<dim>::cuts(same_cell<dim>(cell,
+                                               scalar_space.dof_handler()),
+                                transported.level_set))
           {
             surface_generator.generate(cell);
             const NonMatching::ImmersedSurfaceQuadrature<dim> &surface =
@@ -339,8 +338,7 @@ namespace Spheroid
               continue;
             cell_matrix = 0;
             cell_rhs    = 0;
-            add_surface_contact(
-              cell, surface, cell_matrix, cell_rhs, first_iterate);
+            add_surface_contact(cell, surface, cell_matrix, cell_rhs);
             cell->get_dof_indices(dof_indices);
             flow_constraints.distribute_local_to_global(
               cell_matrix, cell_rhs, dof_indices, flow_matrix, flow_rhs);
@@ -348,13 +346,12 @@ namespace Spheroid
       flow_matrix.compress(VectorOperation::add);
       flow_rhs.compress(VectorOperation::add);
 
-      const MPI_Comm comm  = context.mpi_communicator;
-      measures.force       = Utilities::MPI::sum(measures.force, comm);
-      measures.lower_force = Utilities::MPI::sum(measures.lower_force, comm);
+      const MPI_Comm comm = context.mpi_communicator;
+      measures.surface    = measures.surface.summed(comm);
       measures.active_points =
         Utilities::MPI::sum(measures.active_points, comm);
       measures.switched_points =
-        Utilities::MPI::sum(measures.switched_points, comm);
+        Utilities::MPI::sum(active_set.n_switched(), comm);
     }
 
 
@@ -363,8 +360,7 @@ namespace Spheroid
     void
     FluidModel<dim>::measure_ambient_forces(const Vector &flow)
     {
-      measures.ambient_force       = 0;
-      measures.lower_ambient_force = 0;
+      measures.ambient = Contact::PlateForces();
       if (plates.plates.empty())
         return;
       const FEValuesExtractors::Vector velocity(0);
@@ -374,7 +370,7 @@ namespace Spheroid
                                 update_values | update_quadrature_points |
                                   update_JxW_values);
       FEValues<dim>                    scalar_values(mapping,
-                                  scalar_fe,
+                                  scalar_space.fe(),
                                   quadrature,
                                   update_values);
       const unsigned int               n_q = quadrature.size();
@@ -385,7 +381,8 @@ namespace Spheroid
         if (cell->is_locally_owned())
           {
             flow_values.reinit(cell);
-            scalar_values.reinit(same_cell<dim>(cell, scalar_dof_handler));
+            scalar_values.reinit(
+              same_cell<dim>(cell, scalar_space.dof_handler()));
             scalar_values.get_function_values(transported.level_set, level_set);
             flow_values[velocity].get_function_values(flow, v);
             for (unsigned int q = 0; q < n_q; ++q)
@@ -401,18 +398,13 @@ namespace Spheroid
                     Tensor<1, dim>             n, v_plate;
                     n[dim - 1]       = plate.side;
                     v_plate[dim - 1] = plate.side * plate_velocity;
-                    (plate.side == plates.upper.side ?
-                       measures.ambient_force :
-                       measures.lower_ambient_force) +=
-                      (forcing[k] * (v[q] - v_plate)) * n * JxW;
+                    measures.ambient.add(
+                      plate, plates, (forcing[k] * (v[q] - v_plate)) * n * JxW);
                   }
               }
           }
       const MPI_Comm comm = context.mpi_communicator;
-      measures.ambient_force =
-        Utilities::MPI::sum(measures.ambient_force, comm);
-      measures.lower_ambient_force =
-        Utilities::MPI::sum(measures.lower_ambient_force, comm);
+      measures.ambient    = measures.ambient.summed(comm);
     }
 
 
@@ -480,52 +472,18 @@ namespace Spheroid
 
     template <int dim>
     void
-    FluidModel<dim>::remember_contact_set()
-    {
-      for (unsigned int k = 0; k < 2; ++k)
-        {
-          const int side = (k == 0 ? plates.upper.side : -plates.upper.side);
-          std::vector<Point<dim>> points;
-          std::vector<bool>       pushed;
-          for (unsigned int i = 0; i < contact_points.size(); ++i)
-            if (contact_sides[i] == side)
-              {
-                points.push_back(contact_points[i]);
-                pushed.push_back(contact_set[i]);
-              }
-          last_contact_set[k].remember(std::move(points), std::move(pushed));
-        }
-    }
-
-
-
-    template <int dim>
-    bool
-    FluidModel<dim>::is_cut(
-      const typename DoFHandler<dim>::active_cell_iterator &scalar_cell) const
-    {
-      const auto [lowest, highest] =
-        vertex_range<dim>(scalar_cell, transported.level_set);
-      return lowest < 0 && highest > 0;
-    }
-
-
-
-    template <int dim>
-    void
     FluidModel<dim>::add_surface_contact(
       const typename DoFHandler<dim>::active_cell_iterator &cell,
       const NonMatching::ImmersedSurfaceQuadrature<dim>    &surface_quadrature,
       FullMatrix<double>                                   &cell_matrix,
-      dealii::Vector<double>                               &cell_rhs,
-      const bool                                            first_iterate)
+      dealii::Vector<double>                               &cell_rhs)
     {
-      // The rigid-plate law of the solid on the sample's surface: a surface
-      // point that will be through a plate at the end of the step,
-      // g = d + dt v.n > 0 (d the depth of its position at t_n beyond the
-      // plate's face at t_n+1, n the plate normal), is pushed back with
-      // kappa_s g; the plates never pull.  On a surface, unlike a
-      // volume, this constrains no layer of the sample and does not lock.
+      // The plates' penalty law (Contact::held_contact_response, the
+      // solid's) on the sample's surface: a surface point that will be
+      // through a plate at the end of the step is pushed back in proportion
+      // to its penetration; the active-set iteration frees the points the
+      // plates would pull.  On a surface, unlike a volume, this constrains no
+      // layer of the sample and does not lock.
       const FEValuesExtractors::Vector          velocity(0);
       NonMatching::FEImmersedSurfaceValues<dim> surface_values(
         mapping,
@@ -536,8 +494,6 @@ namespace Spheroid
       surface_values.reinit(typename DoFHandler<dim>::cell_iterator(cell));
       std::vector<Tensor<1, dim>> v_now(surface_quadrature.size());
       surface_values[velocity].get_function_values(flow_solution, v_now);
-      const bool sticking =
-        (context.contact.friction == Contact::Friction::sticking);
       const unsigned int n_dofs = flow_fe.n_dofs_per_cell();
 
       for (const unsigned int q : surface_values.quadrature_point_indices())
@@ -547,60 +503,32 @@ namespace Spheroid
             surface_values.JxW(q) * context.geometry.measure_weight(x);
           for (const Contact::RigidPlate &plate : plates.plates)
             {
-              Tensor<1, dim> n, v_plate;
-              n[dim - 1]       = plate.side;
-              v_plate[dim - 1] = plate.side * plate_velocity;
               // x is where the surface is at t_n, the plate is where it
-              // will be at t_n+1, and the surface gets there with v.
-              const double depth  = plate.side * (x[dim - 1] - plate.position);
-              const double gap    = depth + step_length * (v_now[q] * n);
-              bool         active = gap > 0;
-              if (first_iterate)
-                {
-                  // The last step's velocity alone predicts the set
-                  // poorly on a plate's face: there v.n is a sliver of
-                  // either sign, held near zero relative to the plate, and
-                  // judged by it a third of the face started free in the
-                  // paper scene's hold (all of it at the hold's first
-                  // step, where v is still the plate's), and the iterates
-                  // swung by hundreds of points before they settled.  The
-                  // set itself hardly changes from step to step: a point
-                  // whose nearest point on the last step's surface was
-                  // pushed starts pushed, and the next iterate frees it if
-                  // the plate pulled.
-                  const std::optional<bool> pushed_before =
-                    last_contact_set[plate.side == plates.upper.side ? 0 : 1]
-                      .recall(x, minimal_cell_size);
-                  active = active || pushed_before.value_or(false);
-                  contact_points.push_back(x);
-                  contact_sides.push_back(plate.side);
-                  contact_set.push_back(active);
-                }
-              else
-                {
-                  const std::size_t point =
-                    measures.active_points + measures.free_points;
-                  if (active != contact_set[point])
-                    ++measures.switched_points;
-                  contact_set[point] = active;
-                }
+              // will be at t_n+1, and the surface gets there with v: the
+              // law is evaluated at y = x + dt v, anchored (sticking) at x.
+              const Point<dim> y   = x + step_length * v_now[q];
+              const double     gap = plate.penetration(y);
+              const bool       active =
+                active_set.hold(x,
+                                plate.side == plates.upper.side ? 0 : 1,
+                                gap > 0,
+                                minimal_cell_size);
               if (!active)
                 {
                   ++measures.free_points;
                   continue;
                 }
               ++measures.active_points;
-              (plate.side == plates.upper.side ? measures.force :
-                                                 measures.lower_force) +=
-                surface_penalty * gap * JxW;
-              // Traction on the sample: -kappa_s (depth + dt (v - v_p).n) n.
-              Tensor<2, dim> K = outer_product(n, n);
-              if (sticking)
-                K = Tensor<2, dim>(unit_symmetric_tensor<dim>());
-              K *= surface_penalty * step_length;
-              // Sticking holds the tangential velocity at zero, the
-              // plate's.
-              const Tensor<1, dim> pull = -surface_penalty * depth * n;
+              const Contact::ContactResponse<dim> response =
+                Contact::held_contact_response(
+                  plate, y, x, surface_penalty, context.contact.friction);
+              measures.surface.add(plate,
+                                   plates,
+                                   Contact::plate_load(plate, response) * JxW);
+              // The traction is linear in v through y: t(v) = t(y) +
+              // S dt (v - v_now) with S its stiffness.
+              const Tensor<2, dim> K    = -step_length * response.stiffness;
+              const Tensor<1, dim> pull = response.traction + K * v_now[q];
               for (unsigned int i = 0; i < n_dofs; ++i)
                 {
                   const Tensor<1, dim> phi_i =
@@ -628,7 +556,7 @@ namespace Spheroid
                                 update_values | update_gradients |
                                   update_quadrature_points | update_JxW_values);
       FEValues<dim>                    scalar_values(mapping,
-                                  scalar_fe,
+                                  scalar_space.fe(),
                                   quadrature,
                                   update_values);
       const unsigned int               n_q = quadrature.size();
@@ -644,7 +572,8 @@ namespace Spheroid
         if (cell->is_locally_owned())
           {
             flow_values.reinit(cell);
-            const auto scalar_cell = same_cell<dim>(cell, scalar_dof_handler);
+            const auto scalar_cell =
+              same_cell<dim>(cell, scalar_space.dof_handler());
             scalar_values.reinit(scalar_cell);
             scalars.evaluate(scalar_values, fields);
             flow_values[velocity].get_function_gradients(flow_solution,
@@ -690,7 +619,7 @@ namespace Spheroid
                                 update_values | update_quadrature_points |
                                   update_JxW_values);
       FEValues<dim>                    scalar_values(mapping,
-                                  scalar_fe,
+                                  scalar_space.fe(),
                                   quadrature,
                                   update_values);
       const unsigned int               n_q = quadrature.size();
@@ -703,7 +632,8 @@ namespace Spheroid
         if (cell->is_locally_owned())
           {
             flow_values.reinit(cell);
-            scalar_values.reinit(same_cell<dim>(cell, scalar_dof_handler));
+            scalar_values.reinit(
+              same_cell<dim>(cell, scalar_space.dof_handler()));
             scalar_values.get_function_values(fields.level_set, level_set);
             flow_values[velocity].get_function_values(flow_solution,
                                                       velocities);
@@ -765,7 +695,7 @@ namespace Spheroid
                                       update_quadrature_points |
                                       update_JxW_values);
       FEFaceValues<dim>                scalar_values(mapping,
-                                      scalar_fe,
+                                      scalar_space.fe(),
                                       section_quadrature,
                                       update_values);
       const unsigned int               n_q = section_quadrature.size();
@@ -789,7 +719,9 @@ namespace Spheroid
                   std::abs(face->vertex(0)[z] - face->center()[z]) > tolerance)
                 continue;
               flow_values.reinit(cell, f);
-              scalar_values.reinit(same_cell<dim>(cell, scalar_dof_handler), f);
+              scalar_values.reinit(same_cell<dim>(cell,
+                                                  scalar_space.dof_handler()),
+                                   f);
               scalars.evaluate(scalar_values, fields);
               flow_values[velocity].get_function_gradients(flow_solution,
                                                            gradients);

@@ -39,6 +39,15 @@ namespace Spheroid
                         "Viscosity of the Newtonian medium around the sample "
                         "[Pa s]: a numerical choice (the real PBS has 1e-3); "
                         "results must not depend on it (doc/fluid-model.md).");
+      prm.declare_entry("Ambient plate penalty",
+                        "1000",
+                        Patterns::Double(0),
+                        "Keeps the ambient medium from flowing through the "
+                        "plates: in each plate's region a forcing of this "
+                        "factor times the Ambient viscosity over the squared "
+                        "cell size [Pa s / m^2] drives the medium to the "
+                        "plate's velocity (the sample meets the plates on its "
+                        "surface, with the Contact entries).");
       prm.declare_entry("Interface thickness",
                         "1",
                         Patterns::Double(0.5, 10),
@@ -146,6 +155,7 @@ namespace Spheroid
     {
       prm.enter_subsection("Fluid solver");
       ambient_viscosity      = prm.get_double("Ambient viscosity");
+      ambient_plate_penalty  = prm.get_double("Ambient plate penalty");
       interface_thickness    = prm.get_double("Interface thickness");
       max_contact_iterations = prm.get_integer("Maximum contact iterations");
       max_interface_courant =
@@ -212,17 +222,18 @@ namespace Spheroid
                 *pressure_element<dim>(parameters.discontinuous_pressure),
                 1)
       , flow_dof_handler(context.triangulation)
-      , scalar_fe(1)
-      , scalar_dof_handler(context.triangulation)
+      , scalar_space(context.triangulation,
+                     mapping,
+                     parameters.direct_solver,
+                     parameters.metis_ordering,
+                     parameters.transport_theta)
+      , interface(scalar_space, mapping, context.geometry, context.timer)
       , quadrature(3)
       , flow_solver(parameters.direct_solver,
                     "Fluid solver/Direct solver",
                     parameters.metis_ordering)
       , iterative_flow_solver(parameters.stokes_tolerance,
                               parameters.max_stokes_iterations)
-      , transport_solver(parameters.direct_solver,
-                         "Fluid solver/Direct solver",
-                         parameters.metis_ordering)
     {
       AssertThrow(context.material.beta < 1,
                   ExcMessage("Material/Beta must be below 1 for the fluid "
@@ -269,16 +280,16 @@ namespace Spheroid
       initialise_fields();
       refine_initial_mesh();
       // The zero level set of the interpolated signed distance lies inside
-      // a convex sample's surface (on cells of R/4 the 3D octant's sphere
-      // lost 3.2 % of its volume, the axisymmetric one 1.6 %, and the force
-      // a multiple of that); a constant shift gives the sample its volume.
+      // a convex sample's surface (by a fraction of a cell, which the force
+      // multiplies); a constant shift gives the sample its volume.
       plates = context.geometry.plates(0, true);
-      initial_volume =
-        context.geometry.sample_volume() / context.geometry.volume_factor();
-      restore_volume(fields.level_set);
+      interface.set_target_volume(context.geometry.sample_volume() /
+                                  context.geometry.volume_factor());
+      interface.restore_volume(fields.level_set, plates);
 
-      const types::global_dof_index n_flow   = flow_dof_handler.n_dofs();
-      const types::global_dof_index n_scalar = scalar_dof_handler.n_dofs();
+      const types::global_dof_index n_flow = flow_dof_handler.n_dofs();
+      const types::global_dof_index n_scalar =
+        scalar_space.dof_handler().n_dofs();
       context.pcout << "fluid model: "
                     << context.triangulation.n_global_active_cells()
                     << " cells, " << n_flow << " flow DoFs ("
@@ -302,15 +313,7 @@ namespace Spheroid
         if (cell->is_locally_owned())
           h = std::min(h, cell->diameter() / std::sqrt(1. * dim));
       minimal_cell_size = Utilities::MPI::min(h, context.mpi_communicator);
-
-      std::map<types::global_dof_index, Point<dim>> support_points;
-      DoFTools::map_dofs_to_support_points(mapping,
-                                           scalar_dof_handler,
-                                           support_points);
-      scalar_dof_positions.clear();
-      for (const auto &[dof, x] : support_points)
-        if (scalar_owned.is_element(dof))
-          scalar_dof_positions.emplace_back(dof, x);
+      interface.set_cell_size(minimal_cell_size);
     }
 
 
@@ -395,43 +398,29 @@ namespace Spheroid
     void
     FluidModel<dim>::setup_scalars()
     {
-      transport_solver.reset();
+      scalar_space.setup();
       const MPI_Comm comm = context.mpi_communicator;
-      scalar_dof_handler.distribute_dofs(scalar_fe);
-      scalar_owned = scalar_dof_handler.locally_owned_dofs();
-      DoFTools::extract_locally_relevant_dofs(scalar_dof_handler,
-                                              scalar_relevant);
-      scalar_constraints.clear();
-      scalar_constraints.reinit(scalar_relevant);
-      DoFTools::make_hanging_node_constraints(scalar_dof_handler,
-                                              scalar_constraints);
-      scalar_constraints.close();
-
-      TrilinosWrappers::SparsityPattern sparsity(scalar_owned,
-                                                 scalar_owned,
-                                                 scalar_relevant,
-                                                 comm);
-      DoFTools::make_sparsity_pattern(scalar_dof_handler,
-                                      sparsity,
-                                      scalar_constraints,
-                                      false,
-                                      Utilities::MPI::this_mpi_process(comm));
-      sparsity.compress();
-      transport_matrix.reinit(sparsity);
-      transport_rhs.reinit(scalar_owned, comm);
-      transport_owned_solution.reinit(scalar_owned, comm);
-
       for (ScalarFields *f : {&fields, &new_fields, &transported})
         {
-          f->level_set.reinit(scalar_owned, scalar_relevant, comm);
+          f->level_set.reinit(scalar_space.owned(),
+                              scalar_space.relevant(),
+                              comm);
           for (unsigned int c = 0; c < n_tensor_components; ++c)
             {
-              f->maxwell[c].reinit(scalar_owned, scalar_relevant, comm);
-              f->total[c].reinit(scalar_owned, scalar_relevant, comm);
+              f->maxwell[c].reinit(scalar_space.owned(),
+                                   scalar_space.relevant(),
+                                   comm);
+              f->total[c].reinit(scalar_space.owned(),
+                                 scalar_space.relevant(),
+                                 comm);
             }
           // Used in axisymmetric scenes only, kept at 1 (at rest) otherwise.
-          f->maxwell_hoop.reinit(scalar_owned, scalar_relevant, comm);
-          f->total_hoop.reinit(scalar_owned, scalar_relevant, comm);
+          f->maxwell_hoop.reinit(scalar_space.owned(),
+                                 scalar_space.relevant(),
+                                 comm);
+          f->total_hoop.reinit(scalar_space.owned(),
+                               scalar_space.relevant(),
+                               comm);
         }
     }
 
@@ -450,9 +439,12 @@ namespace Spheroid
         [&geometry, offset](const Point<dim> &x) {
           return geometry.signed_distance(x) + offset;
         });
-      Vector owned(scalar_owned, context.mpi_communicator);
-      VectorTools::interpolate(mapping, scalar_dof_handler, distance, owned);
-      scalar_constraints.distribute(owned);
+      Vector owned(scalar_space.owned(), context.mpi_communicator);
+      VectorTools::interpolate(mapping,
+                               scalar_space.dof_handler(),
+                               distance,
+                               owned);
+      scalar_space.constraints().distribute(owned);
       fields.level_set = owned;
 
       // A1 = B = I: diagonal components 1, the others 0.
@@ -486,7 +478,8 @@ namespace Spheroid
       // The ambient medium is held by the plates with a penalty far above
       // its own viscous resistance at the mesh size (and no more: a stiffer
       // forcing next to the sample would stiffen the sample too).
-      penalty = context.contact.penalty_factor * parameters.ambient_viscosity /
+      penalty = parameters.ambient_plate_penalty *
+                parameters.ambient_viscosity /
                 (minimal_cell_size * minimal_cell_size);
       // The solid's plate stiffness: penalty factor E0 / h.
       surface_penalty =
@@ -566,7 +559,7 @@ namespace Spheroid
         }
       status.n_nonlinear_iterations = contact_iterations;
       first_set_held                = !set_changed;
-      remember_contact_set();
+      active_set.remember();
       measure_ambient_forces(flow_solution);
 
       // A surface that moves more than a cell or so in the step lands
@@ -590,10 +583,10 @@ namespace Spheroid
       transport(fields, transported, flow_solution);
       new_fields.level_set = transported.level_set;
       update_tensors(flow_solution, new_fields);
-      keep_out_of_plates(new_fields.level_set);
-      restore_volume(new_fields.level_set);
+      interface.keep_out_of_plates(new_fields.level_set, plates);
+      interface.restore_volume(new_fields.level_set, plates);
       if (parameters.reinitialise_level_set)
-        reinitialise(new_fields.level_set);
+        interface.reinitialise(new_fields.level_set);
       if (parameters.extend_tensors)
         extend_tensors(new_fields);
 
@@ -641,33 +634,31 @@ namespace Spheroid
     FluidModel<dim>::add_statistics(IO::StatisticsTable &statistics)
     {
       const Geometry::SampleGeometry<dim> &geometry = context.geometry;
-      const auto [lowest, highest] = interface_extent(fields.level_set);
-      const double volume = sample_volume_and_area(fields.level_set).first;
+      const auto [lowest, highest] = interface.extent(fields.level_set);
+      const double volume = interface.volume_and_area(fields.level_set).first;
       statistics.add_value("height",
                            geometry.height_from_extent(lowest, highest));
       // The plate acts on the sample's surface and on the ambient medium in
-      // its region; force is the sum (the ambient part alone dropped, the
-      // force on cells of R/32 came out 13 % high: the ambient forcing next
-      // to the sample carries part of the load), ambient_force the part of
-      // the ambient medium (small and negative, a suction, once the plate
-      // leaves the sample).
+      // its region; force is the sum, since the ambient forcing next to the
+      // sample carries part of the load, and ambient_force the ambient part
+      // (a suction, negative, once the plate leaves the sample).
       statistics.add_value("force",
                            geometry.force_factor() *
-                             (measures.force + measures.ambient_force));
+                             (measures.surface.upper + measures.ambient.upper));
       statistics.add_value("section_force", section_force());
       statistics.add_value("ambient_force",
-                           geometry.force_factor() * measures.ambient_force);
+                           geometry.force_factor() * measures.ambient.upper);
       // With octant symmetry the lower plate is the upper one's mirror.
-      statistics.add_value("lower_plate_force",
-                           geometry.force_factor() *
-                             (geometry.is_reduced() ?
-                                measures.force + measures.ambient_force :
-                                measures.lower_force +
-                                  measures.lower_ambient_force));
-      const auto [left, right] = interface_extent(fields.level_set, 0);
+      statistics.add_value(
+        "lower_plate_force",
+        geometry.force_factor() *
+          (measures.surface.reported_lower(geometry.is_reduced()) +
+           measures.ambient.reported_lower(geometry.is_reduced())));
+      const auto [left, right] = interface.extent(fields.level_set, 0);
       statistics.add_value("width", geometry.width_from_extent(left, right));
       statistics.add_value("volume", geometry.volume_factor() * volume);
-      statistics.add_value("volume_change", volume / initial_volume - 1);
+      statistics.add_value("volume_change",
+                           volume / interface.get_target_volume() - 1);
       const auto [smallest, largest] = tensor_eigenvalue_range(fields);
       statistics.add_value("smallest_tensor_eigenvalue", smallest);
       statistics.add_value("largest_tensor_eigenvalue", largest);
@@ -704,7 +695,7 @@ namespace Spheroid
                                flow_solution,
                                flow_names,
                                interpretation);
-      data_out.add_data_vector(scalar_dof_handler,
+      data_out.add_data_vector(scalar_space.dof_handler(),
                                fields.level_set,
                                "level_set");
       for (unsigned int c = 0; c < n_tensor_components; ++c)
@@ -713,19 +704,19 @@ namespace Spheroid
             SymmetricTensor<2, dim>::unrolled_to_component_indices(c);
           const std::string suffix =
             "_" + std::to_string(index[0]) + std::to_string(index[1]);
-          data_out.add_data_vector(scalar_dof_handler,
+          data_out.add_data_vector(scalar_space.dof_handler(),
                                    fields.maxwell[c],
                                    "A1" + suffix);
-          data_out.add_data_vector(scalar_dof_handler,
+          data_out.add_data_vector(scalar_space.dof_handler(),
                                    fields.total[c],
                                    "B" + suffix);
         }
       if (context.geometry.is_axisymmetric())
         {
-          data_out.add_data_vector(scalar_dof_handler,
+          data_out.add_data_vector(scalar_space.dof_handler(),
                                    fields.maxwell_hoop,
                                    "A1_hoop");
-          data_out.add_data_vector(scalar_dof_handler,
+          data_out.add_data_vector(scalar_space.dof_handler(),
                                    fields.total_hoop,
                                    "B_hoop");
         }
@@ -744,7 +735,8 @@ namespace Spheroid
       // The von Mises stress and the level set once more, one row per cell
       // at its centre (the last one written is the end time's).
       std::vector<IO::CellSample<dim>> samples;
-      for (const auto &cell : scalar_dof_handler.active_cell_iterators())
+      for (const auto &cell :
+           scalar_space.dof_handler().active_cell_iterators())
         if (cell->is_locally_owned())
           {
             double phi = 0;
@@ -768,10 +760,10 @@ namespace Spheroid
 
     namespace
     {
-      const ModelRegistration<FluidModel> registration(
-        "fluid",
-        "Eulerian viscoelastic fluid with a free surface",
-        {"Young's modulus", "Alpha", "Relaxation time", "Beta"});
+      const ModelRegistration<FluidModel>
+        registration("fluid",
+                     "Eulerian viscoelastic fluid with a free surface",
+                     {"Young's modulus", "Alpha", "Relaxation time", "Beta"});
     }
   } // namespace Fluid
 } // namespace Spheroid

@@ -11,9 +11,9 @@
 // step); p4est keeps neighbours within one level.  The surface moves less
 // than a cell a step (the interface Courant limit), so adapting after
 // every accepted step keeps it inside the finest band even for w = 1; the
-// wider default also refines the sample's inside, which on cells of R/4
-// is worth 0.6 to 0.7 % of the paper scene's peak force.  phi is a signed
-// distance (reinitialisation), so |phi| is the distance.
+// wider default also refines the sample's inside next to the surface, where
+// the stress varies most (doc/benchmarks.md compares the widths).  phi is a
+// signed distance (reinitialisation), so |phi| is the distance.
 
 #include <deal.II/distributed/solution_transfer.h>
 
@@ -30,40 +30,6 @@ namespace Spheroid
   {
     using namespace dealii;
 
-    template <int dim>
-    bool
-    FluidModel<dim>::flag_cells_near_surface(const Vector &level_set)
-    {
-      const unsigned int finest = base_level + parameters.interface_refinement;
-      const double       refine_within  = parameters.interface_refinement_width;
-      const double       coarsen_beyond = 2 * refine_within + 2;
-      for (const auto &cell : scalar_dof_handler.active_cell_iterators())
-        if (cell->is_locally_owned())
-          {
-            // The distance to the surface: 0 in a cut cell, else the
-            // smallest |phi| at the vertices.
-            const auto [lowest, highest] = vertex_range<dim>(cell, level_set);
-            const double nearest =
-              (lowest < 0 && highest > 0) ?
-                0. :
-                std::min(std::abs(lowest), std::abs(highest));
-            const unsigned int level = cell->level();
-            const double       h     = cell->diameter() / std::sqrt(1. * dim);
-            if (level < finest && nearest < refine_within * h)
-              cell->set_refine_flag();
-            else if (level > base_level && nearest > coarsen_beyond * h)
-              cell->set_coarsen_flag();
-          }
-      context.triangulation.prepare_coarsening_and_refinement();
-
-      bool flagged = false;
-      for (const auto &cell : context.triangulation.active_cell_iterators())
-        if (cell->is_locally_owned() &&
-            (cell->refine_flag_set() || cell->coarsen_flag_set()))
-          flagged = true;
-      return Utilities::MPI::logical_or(flagged, context.mpi_communicator);
-    }
-
 
 
     template <int dim>
@@ -72,7 +38,8 @@ namespace Spheroid
     {
       const unsigned int finest = base_level + parameters.interface_refinement;
       unsigned int       coarse_cut = 0;
-      for (const auto &cell : scalar_dof_handler.active_cell_iterators())
+      for (const auto &cell :
+           scalar_space.dof_handler().active_cell_iterators())
         if (cell->is_locally_owned() &&
             static_cast<unsigned int>(cell->level()) < finest)
           {
@@ -96,7 +63,12 @@ namespace Spheroid
       for (unsigned int pass = 0; pass < parameters.interface_refinement;
            ++pass)
         {
-          if (!flag_cells_near_surface(fields.level_set))
+          if (!interface.flag_cells_near_surface(
+                context.triangulation,
+                fields.level_set,
+                base_level,
+                base_level + parameters.interface_refinement,
+                parameters.interface_refinement_width))
             break;
           context.triangulation.execute_coarsening_and_refinement();
           setup_flow();
@@ -113,7 +85,12 @@ namespace Spheroid
     FluidModel<dim>::adapt_mesh()
     {
       TimerOutput::Scope scope(context.timer, "mesh adaptation");
-      if (!flag_cells_near_surface(fields.level_set))
+      if (!interface.flag_cells_near_surface(
+            context.triangulation,
+            fields.level_set,
+            base_level,
+            base_level + parameters.interface_refinement,
+            parameters.interface_refinement_width))
         return;
 
       // The accepted fields and the flow (the next step's first iterate and,
@@ -124,7 +101,7 @@ namespace Spheroid
       std::vector<Vector *>       flows = {&flow_solution, &old_flow_solution};
 
       parallel::distributed::SolutionTransfer<dim, Vector> scalar_transfer(
-        scalar_dof_handler),
+        scalar_space.dof_handler()),
         flow_transfer(flow_dof_handler);
       scalar_transfer.prepare_for_coarsening_and_refinement(
         std::vector<const Vector *>(scalars.begin(), scalars.end()));
@@ -138,15 +115,17 @@ namespace Spheroid
 
       const MPI_Comm        comm = context.mpi_communicator;
       std::vector<Vector>   scalar_values(scalars.size(),
-                                        Vector(scalar_owned, comm));
+                                        Vector(scalar_space.owned(), comm));
       std::vector<Vector *> scalar_targets;
       for (Vector &v : scalar_values)
         scalar_targets.push_back(&v);
       scalar_transfer.interpolate(scalar_targets);
       for (unsigned int k = 0; k < scalars.size(); ++k)
         {
-          scalar_constraints.distribute(scalar_values[k]);
-          scalars[k]->reinit(scalar_owned, scalar_relevant, comm);
+          scalar_space.constraints().distribute(scalar_values[k]);
+          scalars[k]->reinit(scalar_space.owned(),
+                             scalar_space.relevant(),
+                             comm);
           *scalars[k] = scalar_values[k];
         }
 

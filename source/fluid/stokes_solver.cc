@@ -386,12 +386,9 @@ namespace Spheroid
 
       // The blocks of the scaled system: A and L get a unit diagonal, and
       // the scaled BFBt needs no D^-1 (D = I).  The multigrid works on the
-      // scaled blocks too: L's entries are about 1e-14 in SI units, and ML
-      // on the unscaled L reduced the residual by only 0.5 % a cycle (CG
-      // needed 90 iterations a solve; 1 to 3 on the scaled L; why ML
-      // failed on the unscaled one was not found).  Epetra scales in
-      // place; deal.II's
-      // wrapper hands out only a const reference to its matrix.
+      // scaled blocks too: L's entries are about 1e-14 in SI units, where
+      // ML's smoothers hardly reduce the residual.  Epetra scales in place;
+      // deal.II's wrapper hands out only a const reference to its matrix.
       const auto scale_rows_and_columns =
         [](const Matrix &matrix, const Vector &rows, const Vector &columns) {
           Epetra_CrsMatrix &epetra =
@@ -533,12 +530,8 @@ namespace Spheroid
                                                    const Vector &r) const
     {
       // One multigrid cycle.  L^-1 enters the Schur approximation twice, so
-      // a rougher one costs outer iterations, but CG on L to a reduction of
-      // 0.1 (3 iterations a solve) cost more than it saved: on the paper
-      // scene's 3D octant with R/16 at the surface (126k flow DoFs, the
-      // first step's 4 solves, two velocity sweeps) 309 FGMRES iterations
-      // with one cycle against 262 with CG, at 0.07 against 0.11 s an
-      // iteration (the two L^-1 were 70 % of an iteration with CG).
+      // a rougher one costs outer iterations, but an inner CG on L costs
+      // more per iteration than it saves in iterations.
       pressure_multigrid.vmult(z, r);
     }
 

@@ -5,8 +5,9 @@
 // and the Kirchhoff stress tau of ViscoelasticLaw, the residuals are
 //   R_u = int tau : grad delta_u dV  - int t_contact . delta_u dA,
 //   R_p = -int delta_p ((J - 1) + p / kappa) dV,
-// and the consistent tangent of R_u uses the isotropic spatial modulus
-// 2 (mu_eff + pJ) I4 - pJ I (x) I plus the geometric term grad du tau grad dv.
+// and the consistent tangent of R_u is the law's isotropic spatial modulus
+// 2 (mu_eff + pJ) I4 - pJ I (x) I plus the geometric term grad du tau grad dv
+// (ViscoelasticLaw::add_tangent_block).
 //
 // The law always sees a 3D deformation gradient.  In 2D its third direction
 // is the out-of-plane one: F_zz = 1 in plane strain; in an axisymmetric
@@ -200,7 +201,6 @@ namespace Spheroid
             law.kirchhoff_stress(F_3d, p, point_history[q]->state);
           const SymmetricTensor<2, dim> tau      = leading_block<dim>(tau_3d);
           const double                  tau_hoop = tau_3d[2][2];
-          const double                  mu       = law.tangent_shear_modulus();
           const double                  JxW =
             scratch.fe_values.JxW(q) * context.geometry.measure_weight(X);
           copy.measures.volume += J * JxW;
@@ -241,15 +241,7 @@ namespace Spheroid
             continue;
 
           // Displacement block, node pair by node pair (K <= I; the rest by
-          // symmetry below):
-          //   K_IaKb = (mu + pJ) gI_b gK_a - pJ gI_a gK_b
-          //            + delta_ab ((mu + pJ) gI.gK + (tau gI).gK),
-          // and with hoop gradients h (a = 0 is r)
-          //          - pJ (delta_b0 gI_a hK + delta_a0 hI gK_b)
-          //          + delta_a0 delta_b0 (2 (mu + pJ) - pJ + tau_thth) hI hK.
-          const double mu_pJ     = (mu + pJ) * JxW;
-          const double pJ_w      = pJ * JxW;
-          const double hoop_hoop = 2 * mu_pJ - pJ_w + tau_hoop * JxW;
+          // symmetry below), from the law's tangent.
           for (unsigned int I = 0; I < n_nodes; ++I)
             {
               const Tensor<1, dim> &gI  = scratch.node_gradients[I];
@@ -258,24 +250,20 @@ namespace Spheroid
               const auto           &dI  = scratch.node_dofs[I];
               for (unsigned int K = 0; K <= I; ++K)
                 {
-                  const Tensor<1, dim> &gK = scratch.node_gradients[K];
-                  const auto           &dK = scratch.node_dofs[K];
-                  const double diagonal = mu_pJ * (gI * gK) + (tgI * gK) * JxW;
+                  const auto    &dK = scratch.node_dofs[K];
+                  Tensor<2, dim> block;
+                  law.add_tangent_block(gI,
+                                        tgI,
+                                        hI,
+                                        scratch.node_gradients[K],
+                                        scratch.node_hoop_gradients[K],
+                                        pJ,
+                                        tau_hoop,
+                                        JxW,
+                                        block);
                   for (unsigned int a = 0; a < dim; ++a)
                     for (unsigned int b = 0; b < dim; ++b)
-                      copy.cell_matrix(dI[a], dK[b]) +=
-                        mu_pJ * gI[b] * gK[a] - pJ_w * gI[a] * gK[b] +
-                        (a == b ? diagonal : 0.);
-                  if (axisymmetric)
-                    {
-                      const double hK = scratch.node_hoop_gradients[K];
-                      for (unsigned int a = 0; a < dim; ++a)
-                        {
-                          copy.cell_matrix(dI[a], dK[0]) -= pJ_w * gI[a] * hK;
-                          copy.cell_matrix(dI[0], dK[a]) -= pJ_w * hI * gK[a];
-                        }
-                      copy.cell_matrix(dI[0], dK[0]) += hoop_hoop * hI * hK;
-                    }
+                      copy.cell_matrix(dI[a], dK[b]) += block[a][b];
                 }
               // Displacement-pressure coupling: -J div(delta_u) delta_p.
               for (unsigned int P = 0; P < scratch.pressure_dofs.size(); ++P)
@@ -364,15 +352,12 @@ namespace Spheroid
                                response.penetration);
                     if (!response.in_contact)
                       continue;
+                    copy.measures.plate_forces.add(
+                      plate,
+                      plates,
+                      Contact::plate_load(plate, response) * JxW);
                     if (plate.side == plates.upper.side)
-                      {
-                        copy.measures.force +=
-                          -plate.side * response.traction[dim - 1] * JxW;
-                        copy.measures.contact_area += JxW;
-                      }
-                    else
-                      copy.measures.lower_force +=
-                        -plate.side * response.traction[dim - 1] * JxW;
+                      copy.measures.contact_area += JxW;
                     for (const unsigned int i : scratch.face_dofs)
                       {
                         const unsigned int ci = scratch.components[i];
@@ -417,8 +402,8 @@ namespace Spheroid
         };
       auto copier = [&](const CopyData &copy) {
         measures.valid &= copy.measures.valid;
-        measures.force += copy.measures.force;
-        measures.lower_force += copy.measures.lower_force;
+        measures.plate_forces.upper += copy.measures.plate_forces.upper;
+        measures.plate_forces.lower += copy.measures.plate_forces.lower;
         measures.contact_area += copy.measures.contact_area;
         measures.volume += copy.measures.volume;
         measures.max_penetration =
@@ -452,8 +437,7 @@ namespace Spheroid
 
       const MPI_Comm comm = context.mpi_communicator;
       measures.valid = Utilities::MPI::min(measures.valid ? 1 : 0, comm) == 1;
-      measures.force = Utilities::MPI::sum(measures.force, comm);
-      measures.lower_force  = Utilities::MPI::sum(measures.lower_force, comm);
+      measures.plate_forces = measures.plate_forces.summed(comm);
       measures.volume       = Utilities::MPI::sum(measures.volume, comm);
       measures.contact_area = Utilities::MPI::sum(measures.contact_area, comm);
       measures.max_penetration =

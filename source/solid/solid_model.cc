@@ -138,13 +138,13 @@ namespace Spheroid
                   ExcMessage("Physics/Inertia: the solid model is "
                              "quasi-static; set it to false or use Model = "
                              "fluid."));
-      AssertThrow(context.geometry.shape != Geometry::Shape::ellipsoid,
-                  ExcMessage("Geometry/Shape = ellipsoid: the solid model "
-                             "meshes spheres, cylinders and cubes only; use "
-                             "Model = fluid."));
+      AssertThrow(context.geometry.shape().has_sample_mesh(),
+                  ExcMessage(
+                    "Geometry/Shape = " + context.geometry.shape_name() +
+                    ": the solid model meshes spheres, cylinders "
+                    "and cubes only; use Model = fluid."));
       AssertThrow(!context.physics.has_net_weight() ||
-                    context.schedule.release !=
-                      Loading::Release::instantaneous,
+                    context.schedule.release != Loading::Release::instantaneous,
                   ExcMessage("Physics/Gravity: with Loading/Release = "
                              "instantaneous no plate is left to carry the "
                              "solid sample's weight; use slow or none, or "
@@ -571,11 +571,12 @@ namespace Spheroid
     {
       const Geometry::SampleGeometry<dim> &geometry = context.geometry;
       statistics.add_value("height", current_height());
-      statistics.add_value("force", measures.force * geometry.force_factor());
-      // With octant symmetry the lower plate is the upper one's mirror.
+      statistics.add_value("force",
+                           measures.plate_forces.upper *
+                             geometry.force_factor());
       statistics.add_value("lower_plate_force",
-                           (geometry.is_reduced() ? measures.force :
-                                                    measures.lower_force) *
+                           measures.plate_forces.reported_lower(
+                             geometry.is_reduced()) *
                              geometry.force_factor());
       statistics.add_value("volume",
                            measures.volume * geometry.volume_factor());
@@ -703,14 +704,14 @@ namespace Spheroid
 
     namespace
     {
-      const ModelRegistration<SolidModel> registration(
-        "solid",
-        "finite-strain viscoelastic solid, Lagrangian",
-        {"Young's modulus",
-         "Poisson's ratio",
-         "Alpha",
-         "Relaxation time",
-         "Prony series"});
+      const ModelRegistration<SolidModel>
+        registration("solid",
+                     "finite-strain viscoelastic solid, Lagrangian",
+                     {"Young's modulus",
+                      "Poisson's ratio",
+                      "Alpha",
+                      "Relaxation time",
+                      "Prony series"});
     }
   } // namespace Solid
 } // namespace Spheroid

@@ -192,7 +192,7 @@ namespace Spheroid
           // within a penetration of each other, so it takes the step eps.
           const double update_size = displacement_update_size();
           Vector       moved       = converged;
-          force_derivatives[k]     = base_measures.force *
+          force_derivatives[k]     = base_measures.plate_forces.upper *
                                  (penalty - base_penalty) /
                                  (eps * base_penalty);
           height_derivatives[k] = 0;
@@ -205,8 +205,9 @@ namespace Spheroid
               moved.add(step, newton_update);
               set_solution(moved);
               assemble(false);
-              force_derivatives[k] +=
-                (measures.force - base_measures.force) / step;
+              force_derivatives[k] += (measures.plate_forces.upper -
+                                       base_measures.plate_forces.upper) /
+                                      step;
               moved = converged;
               moved.add(eps, newton_update);
               set_solution(moved);

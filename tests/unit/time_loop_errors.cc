@@ -104,9 +104,8 @@ namespace
     Spheroid::SimulationContext<dim> context;
   };
 
-  const Spheroid::ModelRegistration<ProbeModel> registration("probe",
-                                                             "a test's probe",
-                                                             {});
+  const Spheroid::ModelRegistration<ProbeModel>
+    registration("probe", "a test's probe", {});
 
   /// Runs the probe to t = 2 s with steps of 0.5 s; returns the steps
   /// taken, or the error message in @p error.
@@ -170,7 +169,7 @@ main(int argc, char **argv)
                      "probe, solid.") != std::string::npos,
         unknown);
 
-  std::string error;
+  std::string        error;
   const unsigned int steps = run_probe(Failure::none, error);
   check("steps that succeed: 4 steps, 4 attempts",
         steps == 4 && attempts == 4 && error.empty(),

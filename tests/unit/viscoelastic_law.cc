@@ -13,6 +13,11 @@
 //  - the spatial tangent c against central finite differences of tau(F) at
 //    a general F, p != 0 and a relaxed state, through the Lie derivative
 //    relation D tau[dF] = c : sym(l) + l tau + tau l^T, l = dF F^-1;
+//  - add_tangent_block, the assembly's form of the tangent, against the
+//    contraction sym(G_I) : c : sym(G_K) + tr(G_I^T G_K tau) with the test
+//    gradients G = e_a (x) g (and, axisymmetric, + h e_th (x) e_th for
+//    a = 0) written out here, for meshes of dimension 2 (planar and
+//    axisymmetric) and 3;
 //  - updated_state against classical RK4 (1e5 substeps) for
 //    dH/dt = (C^-1(t) - H)/tau with C^-1 linear in time over the step, for
 //    dt = 10 s x {1e-3, 0.5, 50} (dt/tau = that for tau = 10 s, ten times
@@ -351,6 +356,73 @@ namespace
 
 
 
+  /// The test gradient of N e_a in 3D: e_a (x) g, plus h e_th (x) e_th
+  /// for a = 0 (axisymmetric; e_th is the third direction).
+  template <int mesh_dim>
+  Tensor<2, 3>
+  test_gradient(const unsigned int         a,
+                const Tensor<1, mesh_dim> &g,
+                const double               h)
+  {
+    Tensor<2, 3> G;
+    for (unsigned int j = 0; j < mesh_dim; ++j)
+      G[a][j] = g[j];
+    if (a == 0)
+      G[2][2] += h;
+    return G;
+  }
+
+  template <int mesh_dim>
+  void
+  test_tangent_block(const Material &material, const bool axisymmetric)
+  {
+    deallog << mesh_dim << "D mesh"
+            << (axisymmetric ? " (axisymmetric), " : ", ") << material.name
+            << ": tangent block" << std::endl;
+    ViscoelasticLaw<3> law(material.parameters);
+    law.set_time_step(0.7);
+    const Tensor<2, 3>          F  = general_deformation<3>();
+    const double                p  = 800;
+    const double                pJ = p * determinant(F);
+    const SymmetricTensor<2, 3> tau =
+      law.kirchhoff_stress(F, p, law.initial_state());
+    const SymmetricTensor<4, 3> c = law.spatial_tangent(F, p);
+
+    Tensor<1, mesh_dim> gI, gK, tau_gI;
+    for (unsigned int d = 0; d < mesh_dim; ++d)
+      {
+        gI[d] = 0.3 + 0.7 * d;
+        gK[d] = -0.5 + 0.4 * d * d;
+      }
+    for (unsigned int d = 0; d < mesh_dim; ++d)
+      for (unsigned int e = 0; e < mesh_dim; ++e)
+        tau_gI[d] += tau[d][e] * gI[e];
+    const double hI  = axisymmetric ? 0.8 : 0;
+    const double hK  = axisymmetric ? -0.35 : 0;
+    const double JxW = 1.7;
+
+    Tensor<2, mesh_dim> block;
+    law.add_tangent_block(gI, tau_gI, hI, gK, hK, pJ, tau[2][2], JxW, block);
+    double largest = 0, error = 0;
+    for (unsigned int a = 0; a < mesh_dim; ++a)
+      for (unsigned int b = 0; b < mesh_dim; ++b)
+        {
+          const Tensor<2, 3> GI = test_gradient(a, gI, hI);
+          const Tensor<2, 3> GK = test_gradient(b, gK, hK);
+          const double       reference =
+            (symmetrize(GI) * c * symmetrize(GK) +
+             trace(transpose(GI) * GK * Tensor<2, 3>(tau))) *
+            JxW;
+          largest = std::max(largest, std::abs(reference));
+          error   = std::max(error, std::abs(block[a][b] - reference));
+        }
+    check("  block = contraction with spatial_tangent (rel.)",
+          error / largest,
+          1e-13);
+  }
+
+
+
   // Classical RK4 for dH/dt = (C^-1(t) - H)/tau, C^-1 linear from C0 to C1.
   template <int dim>
   SymmetricTensor<2, dim>
@@ -481,6 +553,9 @@ main()
       test_stress_limits<3>(material);
       test_tangent<2>(material);
       test_tangent<3>(material);
+      test_tangent_block<2>(material, false);
+      test_tangent_block<2>(material, true);
+      test_tangent_block<3>(material, false);
       test_history<2>(material);
       test_history<3>(material);
     }

@@ -5,6 +5,8 @@
 #include <deal.II/base/point.h>
 #include <deal.II/base/tensor.h>
 
+#include <mpi.h>
+
 #include <vector>
 
 namespace Spheroid
@@ -70,6 +72,60 @@ namespace Spheroid
                            const dealii::Point<dim> &anchor,
                            const double              normal_penalty,
                            const Friction            friction);
+
+    /**
+     * The same law for a point that an active-set iteration holds in
+     * contact: the push normal_penalty * penetration (and, sticking, the
+     * tangential pull) whatever the sign of the penetration, linear in
+     * @p x.  The iteration frees the point if the plate pulls it.
+     */
+    template <int dim>
+    ContactResponse<dim>
+    held_contact_response(const RigidPlate         &plate,
+                          const dealii::Point<dim> &x,
+                          const dealii::Point<dim> &anchor,
+                          const double              normal_penalty,
+                          const Friction            friction);
+
+    /// The force that @p response puts on its plate, per unit of the
+    /// measure of the point (positive: the plate is pushed away) [N/m^2].
+    template <int dim>
+    double
+    plate_load(const RigidPlate &plate, const ContactResponse<dim> &response)
+    {
+      return -plate.side * response.traction[dim - 1];
+    }
+
+    /**
+     * The forces on the two plates of a PlatePair, summed over the points of
+     * the computed part of the sample [N], and how the lower plate's is
+     * reported.
+     */
+    struct PlateForces
+    {
+      double upper = 0;
+      double lower = 0;
+
+      /// Adds @p force to the plate @p plate of @p plates.
+      void
+      add(const RigidPlate &plate, const PlatePair &plates, const double force)
+      {
+        (plate.side == plates.upper.side ? upper : lower) += force;
+      }
+
+      /// The sums over all ranks of @p comm.
+      PlateForces
+      summed(const MPI_Comm comm) const;
+
+      /// The lower plate's force: with a symmetry plane at mid-height
+      /// (@p mirrored: octant, quadrant) the computed part meets the upper
+      /// plate only and the lower plate carries its mirror image.
+      double
+      reported_lower(const bool mirrored) const
+      {
+        return mirrored ? upper : lower;
+      }
+    };
 
     /**
      * Parameters of the contact law (subsection "Contact") and the penalty

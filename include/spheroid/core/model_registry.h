@@ -24,9 +24,9 @@ namespace Spheroid
   {
   public:
     template <int dim>
-    using Factory = std::function<std::unique_ptr<PhysicsModel<dim>>(
-      const SimulationContext<dim> &,
-      dealii::ParameterHandler &)>;
+    using Factory = std::function<
+      std::unique_ptr<PhysicsModel<dim>>(const SimulationContext<dim> &,
+                                         dealii::ParameterHandler &)>;
 
     struct Entry
     {
@@ -86,11 +86,11 @@ namespace Spheroid
          &Model<3>::declare_parameters,
          material_entries,
          [](const SimulationContext<2> &context,
-            dealii::ParameterHandler   &prm) -> std::unique_ptr<PhysicsModel<2>> {
+            dealii::ParameterHandler &prm) -> std::unique_ptr<PhysicsModel<2>> {
            return std::make_unique<Model<2>>(context, prm);
          },
          [](const SimulationContext<3> &context,
-            dealii::ParameterHandler   &prm) -> std::unique_ptr<PhysicsModel<3>> {
+            dealii::ParameterHandler &prm) -> std::unique_ptr<PhysicsModel<3>> {
            return std::make_unique<Model<3>>(context, prm);
          }});
     }

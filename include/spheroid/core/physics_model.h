@@ -84,9 +84,9 @@ namespace Spheroid
     detach_checkpoint_data() = 0;
 
     /// Instead of setup(), after the simulator has loaded the mesh of a
-    /// checkpoint into the coarse mesh of create_mesh(false): sets up on it and restores the accepted state from the
-    /// data attached to the mesh and from @p rank_state (what
-    /// detach_checkpoint_data() returned on this rank).
+    /// checkpoint into the coarse mesh of create_mesh(false): sets up on it and
+    /// restores the accepted state from the data attached to the mesh and from
+    /// @p rank_state (what detach_checkpoint_data() returned on this rank).
     virtual void
     resume(const std::string &rank_state) = 0;
 

@@ -16,11 +16,13 @@
 #include <deal.II/lac/vector.h>
 #include <deal.II/non_matching/quadrature_generator.h>
 
-#include <spheroid/contact/contact_set_memory.h>
+#include <spheroid/contact/active_set.h>
 #include <spheroid/core/direct_solver.h>
 #include <spheroid/core/physics_model.h>
 #include <spheroid/core/simulation_context.h>
 #include <spheroid/fluid/fluid_law.h>
+#include <spheroid/fluid/level_set.h>
+#include <spheroid/fluid/scalar_space.h>
 #include <spheroid/fluid/stokes_solver.h>
 
 #include <array>
@@ -41,7 +43,10 @@ namespace Spheroid
       void
       parse_parameters(dealii::ParameterHandler &prm);
 
-      double       ambient_viscosity      = 1e-2;
+      double ambient_viscosity = 1e-2;
+      /// The ambient plate forcing is this factor times the ambient
+      /// viscosity over the squared cell size [Pa s / m^2].
+      double       ambient_plate_penalty  = 1000;
       double       interface_thickness    = 1;
       unsigned int max_contact_iterations = 20;
       double       max_interface_courant  = 1;
@@ -63,15 +68,12 @@ namespace Spheroid
     /// Measures of the flow state last assembled.
     struct FlowMeasures
     {
-      /// Upper plate on the sample's surface, computed part [N].
-      double force = 0;
-      /// Upper plate on the ambient medium in its region (the reaction of
-      /// the forcing), computed part [N].
-      double ambient_force = 0;
-      /// The same two on the lower plate [N].
-      double       lower_force         = 0;
-      double       lower_ambient_force = 0;
-      unsigned int active_points       = 0; ///< sample points pushed by a plate
+      /// The plates on the sample's surface, computed part [N].
+      Contact::PlateForces surface;
+      /// The plates on the ambient medium in their regions (the reaction of
+      /// the ambient plate forcing), computed part [N].
+      Contact::PlateForces ambient;
+      unsigned int active_points   = 0; ///< sample points pushed by a plate
       unsigned int free_points     = 0; ///< sample points near a plate, free
       unsigned int switched_points = 0; ///< changed since the last iterate
     };
@@ -196,15 +198,10 @@ namespace Spheroid
       setup_scalars();
       void
       initialise_fields();
-      /// The smallest cell size and the positions of the level-set DoFs.
+      /// The smallest cell size.
       void
       setup_mesh_data();
       // Refinement along the surface (fluid_refinement.cc)
-      /// Flags the cells near the zero level set of @p level_set for
-      /// refinement and those far from it for coarsening; true if any flag
-      /// is left after p4est's balancing.
-      bool
-      flag_cells_near_surface(const Vector &level_set);
       /// Refines along the surface of the initial fields, up to
       /// Interface refinement levels, setting the fields up anew each time.
       void
@@ -220,10 +217,8 @@ namespace Spheroid
       void
       assemble_flow();
       /// The system of one contact iterate: the bulk plus the plates on the
-      /// sample's surface, pushing the points that the current velocity
-      /// takes through a plate; sets the contact's measures.  The step's
-      /// @p first_iterate also pushes the points nearest to those the last
-      /// step pushed (last_contact_set).
+      /// sample's surface, pushing the points of the active set; sets the
+      /// contact's measures.
       void
       assemble_contact(const bool first_iterate);
       /// The plates' pull on the ambient medium in their regions, with the
@@ -239,13 +234,6 @@ namespace Spheroid
                             const double              eps) const;
       double
       smoothing_width() const;
-      /// Stores the final contact iterate's set for the next step.
-      void
-      remember_contact_set();
-      /// Whether the zero level set of the transported phi cuts the cell.
-      bool
-      is_cut(const typename dealii::DoFHandler<dim>::active_cell_iterator
-               &scalar_cell) const;
       /// The plates on the sample's surface (its quadrature in @p cell).
       void
       add_surface_contact(
@@ -253,8 +241,7 @@ namespace Spheroid
         const dealii::NonMatching::ImmersedSurfaceQuadrature<dim>
                                    &surface_quadrature,
         dealii::FullMatrix<double> &cell_matrix,
-        dealii::Vector<double>     &cell_rhs,
-        const bool                  first_iterate);
+        dealii::Vector<double>     &cell_rhs);
       /// Surface tension on the sample's surface (Physics/Surface tension).
       void
       add_surface_tension(
@@ -264,12 +251,6 @@ namespace Spheroid
         dealii::FullMatrix<double> &cell_matrix,
         dealii::Vector<double>     &cell_rhs) const;
       // Transport and the local updates (fluid_transport.cc)
-      /// The transport matrix for @p velocity_field and the right-hand sides
-      /// of the fields @p sources (at t_n), in one pass over the cells.
-      void
-      assemble_transport(const Vector                      &velocity_field,
-                         const std::vector<const Vector *> &sources,
-                         std::vector<Vector>               &right_hand_sides);
       /// Transports @p from over the step with @p velocity_field into @p to.
       void
       transport(const ScalarFields &from,
@@ -277,30 +258,10 @@ namespace Spheroid
                 const Vector       &velocity_field);
       void
       update_tensors(const Vector &velocity_field, ScalarFields &fields);
-      /// Volume of phi < 0 and area of phi = 0 in the computed part.
-      std::pair<double, double>
-      sample_volume_and_area(const Vector &level_set) const;
-      void
-      restore_volume(Vector &level_set);
-      void
-      keep_out_of_plates(Vector &level_set) const;
-      /// Points on the zero level set of @p level_set (cut-cell surface
-      /// quadrature, owned cells); marks the cut cells' vertices in
-      /// @p on_surface if given.
-      std::vector<dealii::Point<dim>>
-      surface_points(const Vector &level_set, Vector *on_surface) const;
-      /// phi back to the signed distance from its zero level set, away
-      /// from the cells that level set cuts.
-      void
-      reinitialise(Vector &level_set) const;
       /// The tensors at the nodes outside the sample set to those of the
       /// nearest sample node of a cut cell (fluid_extension.cc).
       void
       extend_tensors(ScalarFields &f) const;
-      /// Lowest and highest coordinate @p direction of the sample.
-      std::pair<double, double>
-      interface_extent(const Vector      &level_set,
-                       const unsigned int direction = dim - 1) const;
       /// Largest |u| dt / h over the cells the sample's surface cuts.
       double
       interface_courant_number(const Vector &velocity_field) const;
@@ -328,14 +289,14 @@ namespace Spheroid
       dealii::MappingQ1<dim>  mapping;
       dealii::FESystem<dim>   flow_fe;
       dealii::DoFHandler<dim> flow_dof_handler;
-      dealii::FE_Q<dim>       scalar_fe;
-      dealii::DoFHandler<dim> scalar_dof_handler;
-      dealii::QGauss<dim>     quadrature;
+      /// The level set and the tensor components, and their transport.
+      ScalarSpace<dim> scalar_space;
+      /// The sample's surface as the zero level set of phi.
+      LevelSet<dim>       interface;
+      dealii::QGauss<dim> quadrature;
 
       dealii::IndexSet                  flow_owned, flow_relevant;
-      dealii::IndexSet                  scalar_owned, scalar_relevant;
       dealii::AffineConstraints<double> flow_constraints;
-      dealii::AffineConstraints<double> scalar_constraints;
 
       dealii::TrilinosWrappers::SparseMatrix flow_matrix;
       Vector                                 flow_rhs;
@@ -350,10 +311,6 @@ namespace Spheroid
       /// FGMRES iterations of the iterative Stokes solves in the last step.
       unsigned int krylov_iterations = 0;
 
-      dealii::TrilinosWrappers::SparseMatrix transport_matrix;
-      Vector                                 transport_rhs;
-      Vector                                 transport_owned_solution;
-      DirectSolver                           transport_solver;
 
       ScalarFields fields;      ///< accepted state at t_n, ghosted
       ScalarFields new_fields;  ///< at t_n+1 while a step is solved
@@ -365,26 +322,12 @@ namespace Spheroid
       double             surface_penalty;    ///< sample contact [Pa / m]
       double             step_length = 0;
       double             minimal_cell_size;
-      /// Position of each owned level-set DoF (Q1: a vertex).
-      std::vector<
-        std::pair<dealii::types::global_dof_index, dealii::Point<dim>>>
-             scalar_dof_positions;
-      double initial_volume = 0;
       /// Level of the uniform mesh that Interface refinement starts from.
       unsigned int base_level = 0;
       FlowMeasures measures;
-      /// Whether each surface point of this rank (in the order of
-      /// assemble_contact's loop, plate by plate) was pushed in the last
-      /// contact iterate: the points are the same in all iterates of a
-      /// step, and the switches between iterates end the iteration.
-      std::vector<bool> contact_set;
-      /// The points of contact_set, and the side of the plate of each.
-      std::vector<dealii::Point<dim>> contact_points;
-      std::vector<int>                contact_sides;
-      /// The set of the last step's final iterate, for the upper (0) and
-      /// the lower (1) plate.
-      std::array<Contact::ContactSetMemory<dim>, 2> last_contact_set;
-      unsigned int                                  contact_iterations = 0;
+      /// The plates' active set on the sample's surface.
+      Contact::ActiveSet<dim> active_set;
+      unsigned int            contact_iterations = 0;
       /// Whether the last step's first contact iterate had the final set
       /// (then this step's first solve is likely its only one).
       bool first_set_held = false;

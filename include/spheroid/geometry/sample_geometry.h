@@ -5,45 +5,20 @@
 #include <deal.II/distributed/tria.h>
 
 #include <spheroid/contact/plate_contact.h>
+#include <spheroid/geometry/sample_shape.h>
 
 #include <cmath>
+#include <memory>
 #include <string>
 
 namespace Spheroid
 {
   namespace Geometry
   {
-    enum class Shape
-    {
-      sphere,   ///< 2D: disk
-      cylinder, ///< 2D: rectangle
-      cube,     ///< 2D: square
-      ellipsoid ///< of revolution about z (2D: ellipse); the fluid only
-    };
-
-    enum class Symmetry
-    {
-      full,
-      octant, ///< 1/8 in 3D, 1/4 in 2D
-      axisymmetric
-    };
 
     /**
-     * Boundary ids of the sample mesh: the free surface (where plates may
-     * touch) and the symmetry planes x_d = 0, which get id 1 + d.
-     */
-    namespace BoundaryId
-    {
-      constexpr dealii::types::boundary_id free_surface = 0;
-      constexpr dealii::types::boundary_id
-      symmetry_plane(const unsigned int direction)
-      {
-        return 1 + direction;
-      }
-    } // namespace BoundaryId
-
-    /**
-     * The sample and where the plates are (subsection "Geometry").
+     * The sample and where the plates are (subsection "Geometry"); the
+     * sample's shape is a SampleShape chosen by the entry Shape.
      *
      * The sample is centred at the origin with its axis along the last
      * coordinate (z in 3D, y in 2D).  In that frame the two plates approach
@@ -77,10 +52,27 @@ namespace Spheroid
       create_box_mesh(dealii::parallel::distributed::Triangulation<dim> &tria,
                       const bool refine = true) const;
 
+      /// The sample's shape at rest.
+      const SampleShape<dim> &
+      shape() const
+      {
+        return *sample_shape;
+      }
+
+      /// The name the entry Shape gave.
+      const std::string &
+      shape_name() const
+      {
+        return name_of_shape;
+      }
+
       /// Signed distance (or a function with the same zero set that is a
       /// distance near it) to the sample surface at rest, negative inside.
       double
-      signed_distance(const dealii::Point<dim> &x) const;
+      signed_distance(const dealii::Point<dim> &x) const
+      {
+        return sample_shape->signed_distance(x);
+      }
 
       /// The plates for a given approach @p d of the upper plate; with octant
       /// symmetry only the upper plate (the lower one is the mirror image).
@@ -157,7 +149,6 @@ namespace Spheroid
         return is_axisymmetric() ? 2 * M_PI * x[0] : 1.;
       }
 
-      Shape        shape                     = Shape::sphere;
       Symmetry     symmetry                  = Symmetry::octant;
       double       radius                    = 110e-6;
       double       height                    = 220e-6;
@@ -169,9 +160,10 @@ namespace Spheroid
 
     private:
       void
-      create_coarse_mesh(dealii::Triangulation<dim> &tria) const;
-      void
       set_boundary_ids(dealii::Triangulation<dim> &tria) const;
+
+      std::string                             name_of_shape = "sphere";
+      std::shared_ptr<const SampleShape<dim>> sample_shape;
     };
   } // namespace Geometry
 } // namespace Spheroid

@@ -65,12 +65,11 @@ namespace Spheroid
     /// Contact and volume measures of the state last assembled.
     struct StateMeasures
     {
-      double force           = 0;    ///< on the upper plate, computed part [N]
-      double lower_force     = 0;    ///< on the lower plate, computed part [N]
-      double max_penetration = 0;    ///< [m]
-      double contact_area    = 0;    ///< reference area in contact [m^2]
-      double volume          = 0;    ///< computed part [m^3]
-      bool   valid           = true; ///< false if some J <= 0
+      Contact::PlateForces plate_forces;        ///< computed part [N]
+      double               max_penetration = 0; ///< [m]
+      double contact_area = 0;    ///< reference area in contact [m^2]
+      double volume       = 0;    ///< computed part [m^3]
+      bool   valid        = true; ///< false if some J <= 0
     };
 
     /**

@@ -92,11 +92,59 @@ namespace Spheroid
       }
 
       /// The full spatial tangent (Lie derivative of tau over the rate of
-      /// deformation); assembly uses its isotropic structure directly, tests
-      /// use this.
+      /// deformation).
       dealii::SymmetricTensor<4, dim>
       spatial_tangent(const dealii::Tensor<2, dim> &F,
                       const double                  pressure) const;
+
+      /**
+       * The block of the consistent tangent of int tau : grad(delta_u) dV
+       * between two displacement test functions N_I e_a and N_K e_b of a
+       * mesh of dimension @p mesh_dim (a, b < mesh_dim): the spatial tangent
+       * contracted with their spatial gradients plus the geometric term, in
+       * the form that the tangent's isotropy allows (a few products per
+       * entry instead of a contraction with a fourth-order tensor):
+       *
+       *   K_ab = (mu + pJ) (delta_ab gI.gK + gI_b gK_a) - pJ gI_a gK_b
+       *          + delta_ab (tau gI).gK
+       *          - pJ (delta_b0 gI_a hK + delta_a0 hI gK_b)
+       *          + delta_a0 delta_b0 (2 (mu + pJ) - pJ + tau_thth) hI hK,
+       *
+       * with g the spatial gradients of N_I and N_K in the mesh's plane,
+       * @p tau_gI = tau gI, h their hoop gradients N/r (axisymmetric
+       * scenes, where a = 0 is r; 0 otherwise), mu the step's tangent
+       * shear modulus and pJ = pressure J.  Times @p JxW, added to
+       * @p block.  The unit test viscoelastic_law checks it against
+       * spatial_tangent().
+       */
+      template <int mesh_dim>
+      void
+      add_tangent_block(const dealii::Tensor<1, mesh_dim> &gI,
+                        const dealii::Tensor<1, mesh_dim> &tau_gI,
+                        const double                       hI,
+                        const dealii::Tensor<1, mesh_dim> &gK,
+                        const double                       hK,
+                        const double                       pJ,
+                        const double                       tau_hoop,
+                        const double                       JxW,
+                        dealii::Tensor<2, mesh_dim>       &block) const
+      {
+        const double mu_pJ    = (tangent_shear_modulus_ + pJ) * JxW;
+        const double pJ_w     = pJ * JxW;
+        const double diagonal = mu_pJ * (gI * gK) + (tau_gI * gK) * JxW;
+        for (unsigned int a = 0; a < mesh_dim; ++a)
+          for (unsigned int b = 0; b < mesh_dim; ++b)
+            block[a][b] += mu_pJ * gI[b] * gK[a] - pJ_w * gI[a] * gK[b] +
+                           (a == b ? diagonal : 0.);
+        if (hI == 0 && hK == 0)
+          return;
+        for (unsigned int a = 0; a < mesh_dim; ++a)
+          {
+            block[a][0] -= pJ_w * gI[a] * hK;
+            block[0][a] -= pJ_w * hI * gK[a];
+          }
+        block[0][0] += (2 * mu_pJ - pJ_w + tau_hoop * JxW) * hI * hK;
+      }
 
       /// The state at the end of the current step, for deformation @p F.
       ViscoelasticState<dim>
