@@ -65,7 +65,7 @@ namespace Spheroid
     void
     FluidModel<dim>::attach_checkpoint_data()
     {
-      const std::vector<Vector *> scalars = scalar_field_vectors(fields);
+      const std::vector<Vector *> scalars = fields.all();
       scalar_checkpoint_transfer =
         std::make_unique<parallel::distributed::SolutionTransfer<dim, Vector>>(
           scalar_space.dof_handler());
@@ -116,7 +116,7 @@ namespace Spheroid
       // The same order as in attach_checkpoint_data().
       deserialize_fields(scalar_space.dof_handler(),
                          scalar_space.owned(),
-                         scalar_field_vectors(fields),
+                         fields.all(),
                          context.mpi_communicator);
       deserialize_fields(flow_dof_handler,
                          flow_owned,

@@ -399,29 +399,8 @@ namespace Spheroid
     FluidModel<dim>::setup_scalars()
     {
       scalar_space.setup();
-      const MPI_Comm comm = context.mpi_communicator;
       for (ScalarFields *f : {&fields, &new_fields, &transported})
-        {
-          f->level_set.reinit(scalar_space.owned(),
-                              scalar_space.relevant(),
-                              comm);
-          for (unsigned int c = 0; c < n_tensor_components; ++c)
-            {
-              f->maxwell[c].reinit(scalar_space.owned(),
-                                   scalar_space.relevant(),
-                                   comm);
-              f->total[c].reinit(scalar_space.owned(),
-                                 scalar_space.relevant(),
-                                 comm);
-            }
-          // Used in axisymmetric scenes only, kept at 1 (at rest) otherwise.
-          f->maxwell_hoop.reinit(scalar_space.owned(),
-                                 scalar_space.relevant(),
-                                 comm);
-          f->total_hoop.reinit(scalar_space.owned(),
-                               scalar_space.relevant(),
-                               comm);
-        }
+        f->reinit(scalar_space);
     }
 
 
@@ -447,20 +426,9 @@ namespace Spheroid
       scalar_space.constraints().distribute(owned);
       fields.level_set = owned;
 
-      // A1 = B = I: diagonal components 1, the others 0.
-      for (unsigned int c = 0; c < n_tensor_components; ++c)
-        {
-          const auto index =
-            SymmetricTensor<2, dim>::unrolled_to_component_indices(c);
-          owned             = (index[0] == index[1] ? 1. : 0.);
-          fields.maxwell[c] = owned;
-          fields.total[c]   = owned;
-        }
-      owned               = 1.;
-      fields.maxwell_hoop = owned;
-      fields.total_hoop   = owned;
-      flow_solution       = 0;
-      old_flow_solution   = 0;
+      fields.set_tensors_at_rest(scalar_space);
+      flow_solution     = 0;
+      old_flow_solution = 0;
     }
 
 
@@ -582,15 +550,27 @@ namespace Spheroid
       // its gradient, 4. the volume.
       transport(fields, transported, flow_solution);
       new_fields.level_set = transported.level_set;
-      update_tensors(flow_solution, new_fields);
+      new_fields.update_tensors(transported,
+                                law,
+                                scalar_space,
+                                mapping,
+                                flow_dof_handler,
+                                flow_solution,
+                                smoothing_width(),
+                                context.geometry.is_axisymmetric(),
+                                context.timer);
       interface.keep_out_of_plates(new_fields.level_set, plates);
       interface.restore_volume(new_fields.level_set, plates);
       if (parameters.reinitialise_level_set)
         interface.reinitialise(new_fields.level_set);
       if (parameters.extend_tensors)
-        extend_tensors(new_fields);
+        new_fields.extend_tensors(scalar_space,
+                                  context.geometry.is_axisymmetric(),
+                                  context.timer);
 
-      const auto [lowest, highest] = tensor_eigenvalue_range(new_fields);
+      const auto [lowest, highest] =
+        new_fields.tensor_eigenvalue_range(scalar_space,
+                                           context.geometry.is_axisymmetric());
       if (!(lowest > 0) || !std::isfinite(highest))
         {
           status.summary = "elastic tensor lost positive definiteness";
@@ -659,7 +639,9 @@ namespace Spheroid
       statistics.add_value("volume", geometry.volume_factor() * volume);
       statistics.add_value("volume_change",
                            volume / interface.get_target_volume() - 1);
-      const auto [smallest, largest] = tensor_eigenvalue_range(fields);
+      const auto [smallest, largest] =
+        fields.tensor_eigenvalue_range(scalar_space,
+                                       context.geometry.is_axisymmetric());
       statistics.add_value("smallest_tensor_eigenvalue", smallest);
       statistics.add_value("largest_tensor_eigenvalue", largest);
       statistics.add_value("pushed_points", measures.active_points);

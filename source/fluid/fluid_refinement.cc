@@ -55,6 +55,20 @@ namespace Spheroid
 
 
     template <int dim>
+    bool
+    FluidModel<dim>::flag_cells_near_surface()
+    {
+      return interface.flag_cells_near_surface(
+        context.triangulation,
+        fields.level_set,
+        base_level,
+        base_level + parameters.interface_refinement,
+        parameters.interface_refinement_width);
+    }
+
+
+
+    template <int dim>
     void
     FluidModel<dim>::refine_initial_mesh()
     {
@@ -63,12 +77,7 @@ namespace Spheroid
       for (unsigned int pass = 0; pass < parameters.interface_refinement;
            ++pass)
         {
-          if (!interface.flag_cells_near_surface(
-                context.triangulation,
-                fields.level_set,
-                base_level,
-                base_level + parameters.interface_refinement,
-                parameters.interface_refinement_width))
+          if (!flag_cells_near_surface())
             break;
           context.triangulation.execute_coarsening_and_refinement();
           setup_flow();
@@ -85,19 +94,14 @@ namespace Spheroid
     FluidModel<dim>::adapt_mesh()
     {
       TimerOutput::Scope scope(context.timer, "mesh adaptation");
-      if (!interface.flag_cells_near_surface(
-            context.triangulation,
-            fields.level_set,
-            base_level,
-            base_level + parameters.interface_refinement,
-            parameters.interface_refinement_width))
+      if (!flag_cells_near_surface())
         return;
 
       // The accepted fields and the flow (the next step's first iterate and,
       // with inertia, its old velocity) go over to the new mesh.  Q1 and Q2
       // interpolation to children, restriction to parents: the tensors at
       // new nodes are means of positive definite ones, so they stay so.
-      const std::vector<Vector *> scalars = scalar_field_vectors(fields);
+      const std::vector<Vector *> scalars = fields.all();
       std::vector<Vector *>       flows = {&flow_solution, &old_flow_solution};
 
       parallel::distributed::SolutionTransfer<dim, Vector> scalar_transfer(
@@ -139,23 +143,6 @@ namespace Spheroid
           flow_constraints.distribute(flow_values[k]);
           *flows[k] = flow_values[k];
         }
-    }
-
-
-
-    template <int dim>
-    std::vector<typename FluidModel<dim>::Vector *>
-    FluidModel<dim>::scalar_field_vectors(ScalarFields &f) const
-    {
-      std::vector<Vector *> scalars = {&f.level_set,
-                                       &f.maxwell_hoop,
-                                       &f.total_hoop};
-      for (unsigned int c = 0; c < n_tensor_components; ++c)
-        {
-          scalars.push_back(&f.maxwell[c]);
-          scalars.push_back(&f.total[c]);
-        }
-      return scalars;
     }
 
 

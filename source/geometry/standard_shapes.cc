@@ -33,12 +33,6 @@ namespace Spheroid
         return dim == 3 || frame.symmetry == Symmetry::axisymmetric;
       }
 
-      void
-      check_height(const ShapeFrame &frame)
-      {
-        AssertThrow(frame.height > 0,
-                    ExcMessage("Geometry/Height must be positive."));
-      }
 
       /// Distance to the box |x_d| <= Radius sideways, |z| <= Height / 2:
       /// the largest of the distances to the face planes (exact inside and
@@ -202,16 +196,16 @@ namespace Spheroid
 
 
 
-    /// A cylinder of Radius and Height with its axis along z (2D: a
-    /// rectangle 2 Radius wide).
+    /// A shape whose height at rest is the entry Height.
     template <int dim>
-    class Cylinder : public SampleShape<dim>
+    class ShapeOfGivenHeight : public SampleShape<dim>
     {
     public:
-      Cylinder(const ShapeFrame &frame, ParameterHandler &)
+      explicit ShapeOfGivenHeight(const ShapeFrame &frame)
         : SampleShape<dim>(frame)
       {
-        check_height(frame);
+        AssertThrow(frame.height > 0,
+                    ExcMessage("Geometry/Height must be positive."));
       }
 
       double
@@ -219,6 +213,19 @@ namespace Spheroid
       {
         return this->frame.height;
       }
+    };
+
+
+
+    /// A cylinder of Radius and Height with its axis along z (2D: a
+    /// rectangle 2 Radius wide).
+    template <int dim>
+    class Cylinder : public ShapeOfGivenHeight<dim>
+    {
+    public:
+      Cylinder(const ShapeFrame &frame, ParameterHandler &)
+        : ShapeOfGivenHeight<dim>(frame)
+      {}
       double
       volume() const override
       {
@@ -287,24 +294,18 @@ namespace Spheroid
     /// A cube of edge 2 Radius sideways and Height along z (2D: a square
     /// or rectangle).
     template <int dim>
-    class Cube : public SampleShape<dim>
+    class Cube : public ShapeOfGivenHeight<dim>
     {
     public:
       Cube(const ShapeFrame &frame, ParameterHandler &)
-        : SampleShape<dim>(frame)
+        : ShapeOfGivenHeight<dim>(frame)
       {
-        check_height(frame);
         AssertThrow(frame.symmetry != Symmetry::axisymmetric,
                     ExcMessage("Geometry/Symmetry = axisymmetric needs Shape "
                                "= sphere or cylinder (disk or rectangle); a "
                                "cube is not axisymmetric."));
       }
 
-      double
-      initial_height() const override
-      {
-        return this->frame.height;
-      }
       double
       volume() const override
       {
@@ -333,20 +334,13 @@ namespace Spheroid
     /// An ellipsoid of revolution about z with semi-axes Radius sideways
     /// and Height / 2 along z (2D: an ellipse); the fluid model only.
     template <int dim>
-    class Ellipsoid : public SampleShape<dim>
+    class Ellipsoid : public ShapeOfGivenHeight<dim>
     {
     public:
       Ellipsoid(const ShapeFrame &frame, ParameterHandler &)
-        : SampleShape<dim>(frame)
-      {
-        check_height(frame);
-      }
+        : ShapeOfGivenHeight<dim>(frame)
+      {}
 
-      double
-      initial_height() const override
-      {
-        return this->frame.height;
-      }
       double
       volume() const override
       {

@@ -24,6 +24,7 @@
 #include <spheroid/fluid/level_set.h>
 #include <spheroid/fluid/scalar_space.h>
 #include <spheroid/fluid/stokes_solver.h>
+#include <spheroid/fluid/transported_fields.h>
 
 #include <array>
 #include <memory>
@@ -170,28 +171,12 @@ namespace Spheroid
       surface_band() const;
 
     private:
-      using Vector = dealii::TrilinosWrappers::MPI::Vector;
+      using Vector       = dealii::TrilinosWrappers::MPI::Vector;
+      using ScalarFields = TransportedFields<dim>;
       static constexpr unsigned int n_tensor_components =
-        dealii::SymmetricTensor<2, dim>::n_independent_components;
-
-      /// phi and the tensor components on the Q1 space.
-      /// The transported fields.  In an axisymmetric scene the tensors'
-      /// hoop components A1_thth and B_thth are fields of their own (the
-      /// in-plane ones are the components of a 2D tensor); otherwise the hoop
-      /// vectors stay empty.
-      struct ScalarFields
-      {
-        Vector                                  level_set;
-        std::array<Vector, n_tensor_components> maxwell; ///< A1
-        std::array<Vector, n_tensor_components> total;   ///< B
-        Vector                                  maxwell_hoop;
-        Vector                                  total_hoop;
-      };
+        ScalarFields::n_tensor_components;
 
       // Set-up and the step (fluid_model.cc)
-      /// The scalar fields in a fixed order (for transfers between meshes).
-      std::vector<Vector *>
-      scalar_field_vectors(ScalarFields &f) const;
       void
       setup_flow();
       void
@@ -202,6 +187,11 @@ namespace Spheroid
       void
       setup_mesh_data();
       // Refinement along the surface (fluid_refinement.cc)
+      /// Flags the cells along the accepted surface for refinement (up to
+      /// Interface refinement levels above the base level) and those far
+      /// from it for coarsening; true if any flag is left.
+      bool
+      flag_cells_near_surface();
       /// Refines along the surface of the initial fields, up to
       /// Interface refinement levels, setting the fields up anew each time.
       void
@@ -256,18 +246,9 @@ namespace Spheroid
       transport(const ScalarFields &from,
                 ScalarFields       &to,
                 const Vector       &velocity_field);
-      void
-      update_tensors(const Vector &velocity_field, ScalarFields &fields);
-      /// The tensors at the nodes outside the sample set to those of the
-      /// nearest sample node of a cut cell (fluid_extension.cc).
-      void
-      extend_tensors(ScalarFields &f) const;
       /// Largest |u| dt / h over the cells the sample's surface cuts.
       double
       interface_courant_number(const Vector &velocity_field) const;
-      /// Smallest and largest eigenvalue of A1 and B at nodes inside.
-      std::pair<double, double>
-      tensor_eigenvalue_range(const ScalarFields &f) const;
       std::vector<double>
       cell_von_mises_stress() const;
       /// Mean pressure of the sample clear of its smoothed surface (phi <=
