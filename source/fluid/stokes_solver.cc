@@ -6,6 +6,7 @@
 #include <deal.II/lac/trilinos_index_access.h>
 #include <deal.II/lac/trilinos_sparsity_pattern.h>
 
+#include <spheroid/core/solve_failure.h>
 #include <spheroid/fluid/stokes_solver.h>
 
 #include <cmath>
@@ -355,9 +356,10 @@ namespace Spheroid
       for (const types::global_dof_index i : velocity_owned)
         {
           const double d = velocity_block.diag_element(i);
-          AssertThrow(d > 0,
-                      ExcMessage("The Stokes system's velocity block has a "
-                                 "diagonal entry that is not positive."));
+          // Not positive only where the step's fields went wrong (a NaN).
+          if (!(d > 0))
+            throw SolveFailure("the Stokes system's velocity block has a "
+                               "diagonal entry that is not positive");
           inverse_velocity_diagonal(i) = 1. / d;
         }
       inverse_velocity_diagonal.compress(VectorOperation::insert);
