@@ -71,11 +71,7 @@ namespace Spheroid
           scalar_space.dof_handler());
       scalar_checkpoint_transfer->prepare_for_serialization(
         std::vector<const Vector *>(scalars.begin(), scalars.end()));
-      flow_checkpoint_transfer =
-        std::make_unique<parallel::distributed::SolutionTransfer<dim, Vector>>(
-          flow_dof_handler);
-      flow_checkpoint_transfer->prepare_for_serialization(
-        std::vector<const Vector *>{&flow_solution, &old_flow_solution});
+      flow.prepare_for_serialization();
     }
 
 
@@ -85,11 +81,12 @@ namespace Spheroid
     FluidModel<dim>::detach_checkpoint_data()
     {
       scalar_checkpoint_transfer.reset();
-      flow_checkpoint_transfer.reset();
+      flow.release_transfer();
       FluidRankState<dim> state;
       state.initial_volume = interface.get_target_volume();
       state.base_level     = base_level;
-      state.first_set_held = first_set_held;
+      state.first_set_held = flow.first_set_held();
+      const Contact::ActiveSet<dim> &active_set = flow.active_set();
       for (unsigned int k = 0; k < 2; ++k)
         {
           state.contact_points[k] = active_set.memory()[k].stored_points();
@@ -108,9 +105,7 @@ namespace Spheroid
       const FluidRankState<dim> state = Utilities::unpack<FluidRankState<dim>>(
         std::vector<char>(rank_state.begin(), rank_state.end()), false);
       base_level = state.base_level;
-      setup_flow();
-      setup_scalars();
-      setup_mesh_data();
+      setup_spaces();
       law.set_time_step(context.run.time_step);
 
       // The same order as in attach_checkpoint_data().
@@ -118,20 +113,17 @@ namespace Spheroid
                          scalar_space.owned(),
                          fields.all(),
                          context.mpi_communicator);
-      deserialize_fields(flow_dof_handler,
-                         flow_owned,
-                         std::vector<Vector *>{&flow_solution,
-                                               &old_flow_solution},
-                         context.mpi_communicator);
+      flow.deserialize();
 
       interface.set_target_volume(state.initial_volume);
-      first_set_held = state.first_set_held;
+      flow.set_first_set_held(state.first_set_held);
+      Contact::ActiveSet<dim> &active_set = flow.active_set();
       for (unsigned int k = 0; k < 2; ++k)
         active_set.memory()[k].remember(state.contact_points[k],
                                         state.contact_pushed[k]);
       context.pcout << "fluid model: "
                     << context.triangulation.n_global_active_cells()
-                    << " cells, " << flow_dof_handler.n_dofs()
+                    << " cells, " << flow.dof_handler().n_dofs()
                     << " flow DoFs, resumed from the checkpoint" << std::endl;
     }
 

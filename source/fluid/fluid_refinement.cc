@@ -80,9 +80,7 @@ namespace Spheroid
           if (!flag_cells_near_surface())
             break;
           context.triangulation.execute_coarsening_and_refinement();
-          setup_flow();
-          setup_scalars();
-          setup_mesh_data();
+          setup_spaces();
           initialise_fields();
         }
     }
@@ -102,20 +100,16 @@ namespace Spheroid
       // interpolation to children, restriction to parents: the tensors at
       // new nodes are means of positive definite ones, so they stay so.
       const std::vector<Vector *> scalars = fields.all();
-      std::vector<Vector *>       flows = {&flow_solution, &old_flow_solution};
 
       parallel::distributed::SolutionTransfer<dim, Vector> scalar_transfer(
-        scalar_space.dof_handler()),
-        flow_transfer(flow_dof_handler);
+        scalar_space.dof_handler());
       scalar_transfer.prepare_for_coarsening_and_refinement(
         std::vector<const Vector *>(scalars.begin(), scalars.end()));
-      flow_transfer.prepare_for_coarsening_and_refinement(
-        std::vector<const Vector *>(flows.begin(), flows.end()));
+      flow.prepare_for_mesh_change();
       context.triangulation.execute_coarsening_and_refinement();
 
-      setup_flow();
-      setup_scalars();
-      setup_mesh_data();
+      setup_spaces();
+      flow.finish_mesh_change();
 
       const MPI_Comm        comm = context.mpi_communicator;
       std::vector<Vector>   scalar_values(scalars.size(),
@@ -131,17 +125,6 @@ namespace Spheroid
                              scalar_space.relevant(),
                              comm);
           *scalars[k] = scalar_values[k];
-        }
-
-      std::vector<Vector>   flow_values(flows.size(), Vector(flow_owned, comm));
-      std::vector<Vector *> flow_targets;
-      for (Vector &v : flow_values)
-        flow_targets.push_back(&v);
-      flow_transfer.interpolate(flow_targets);
-      for (unsigned int k = 0; k < flows.size(); ++k)
-        {
-          flow_constraints.distribute(flow_values[k]);
-          *flows[k] = flow_values[k];
         }
     }
 

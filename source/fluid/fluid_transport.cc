@@ -1,6 +1,5 @@
-// Transport of the level set and the elastic tensors (ScalarSpace), the
-// tensors' local update, the volume correction and the interface measures
-// of the fluid.
+// The fluid's transport of its fields with the flow, and the hooks that
+// verify the level set alone.
 
 #include <deal.II/base/quadrature_lib.h>
 #include <deal.II/fe/fe_values.h>
@@ -21,24 +20,17 @@ namespace Spheroid
   {
     using namespace dealii;
 
-    namespace
-    {} // namespace
-
-
-
     template <int dim>
     void
-    FluidModel<dim>::transport(const ScalarFields &from,
-                               ScalarFields       &to,
-                               const Vector       &velocity_field)
+    FluidModel<dim>::transport(const ScalarFields &from, ScalarFields &to)
     {
       const bool axisymmetric = context.geometry.is_axisymmetric();
       const std::vector<const Vector *> sources =
         from.transported_vectors(axisymmetric);
       const std::vector<Vector *> targets =
         to.transported_vectors(axisymmetric);
-      scalar_space.transport(flow_dof_handler,
-                             velocity_field,
+      scalar_space.transport(flow.dof_handler(),
+                             flow.solution(),
                              sources,
                              targets,
                              step_length,
@@ -49,13 +41,15 @@ namespace Spheroid
 
     template <int dim>
     double
-    FluidModel<dim>::interface_courant_number(
-      const Vector &velocity_field) const
+    FluidModel<dim>::interface_courant_number() const
     {
       // The velocity at the vertices of the cells the zero level set cuts.
       const FEValuesExtractors::Vector velocity(0);
       const QTrapezoid<dim>            vertices;
-      FEValues<dim> values(mapping, flow_fe, vertices, update_values);
+      FEValues<dim>                    values(mapping,
+                           flow.dof_handler().get_fe(),
+                           vertices,
+                           update_values);
       std::vector<Tensor<1, dim>> u(vertices.size());
       double                      courant = 0;
       for (const auto &cell :
@@ -63,8 +57,8 @@ namespace Spheroid
         if (cell->is_locally_owned() &&
             LevelSet<dim>::cuts(cell, transported.level_set))
           {
-            values.reinit(same_cell<dim>(cell, flow_dof_handler));
-            values[velocity].get_function_values(velocity_field, u);
+            values.reinit(same_cell<dim>(cell, flow.dof_handler()));
+            values[velocity].get_function_values(flow.solution(), u);
             const double h = cell->minimum_vertex_distance();
             for (const Tensor<1, dim> &u_q : u)
               courant = std::max(courant, u_q.norm() * step_length / h);
@@ -74,44 +68,14 @@ namespace Spheroid
 
 
 
-    namespace
-    {
-      /// A velocity field as the flow system's function (pressure 0).
-      template <int dim>
-      class FlowFromVelocity : public Function<dim>
-      {
-      public:
-        explicit FlowFromVelocity(const Function<dim> &velocity)
-          : Function<dim>(dim + 1)
-          , velocity(velocity)
-        {}
-
-        double
-        value(const Point<dim> &x, const unsigned int component) const override
-        {
-          return component < dim ? velocity.value(x, component) : 0.;
-        }
-
-      private:
-        const Function<dim> &velocity;
-      };
-    } // namespace
-
-
-
     template <int dim>
     void
     FluidModel<dim>::move_sample(const Function<dim> &velocity, const double dt)
     {
-      AssertDimension(velocity.n_components, dim);
       step_length = dt;
       plates      = context.geometry.plates(0, false);
-      VectorTools::interpolate(mapping,
-                               flow_dof_handler,
-                               FlowFromVelocity<dim>(velocity),
-                               flow_owned_solution);
-      flow_solution = flow_owned_solution;
-      transport(fields, transported, flow_solution);
+      flow.set_velocity(velocity);
+      transport(fields, transported);
       new_fields = transported;
       interface.restore_volume(new_fields.level_set, plates);
       if (parameters.reinitialise_level_set)

@@ -109,7 +109,7 @@ namespace Spheroid
     void
     ScalarSpace<dim>::assemble_transport(
       const DoFHandler<dim>             &flow_dofs,
-      const Vector                      &velocity_field,
+      const FlowVector                  &velocity_field,
       const std::vector<const Vector *> &sources,
       std::vector<Vector>               &right_hand_sides,
       const double                       step_length)
@@ -246,7 +246,7 @@ namespace Spheroid
     template <int dim>
     void
     ScalarSpace<dim>::transport(const DoFHandler<dim>             &flow_dofs,
-                                const Vector                      &flow,
+                                const FlowVector                  &flow,
                                 const std::vector<const Vector *> &sources,
                                 const std::vector<Vector *>       &targets,
                                 const double                       dt,

@@ -19,18 +19,13 @@ namespace Spheroid
 
     namespace
     {
-      /// The blocks of the system (see StokesSolver::reinit()).
-      constexpr unsigned int velocity_block_index = 0;
-      constexpr unsigned int pressure_block_index = 1;
-
       /// The scaled system and the scaled preconditioner as the two
       /// operators the Krylov method asks for.
       struct ScaledSystem
       {
         const StokesSolver &solver;
         void
-        vmult(TrilinosWrappers::MPI::Vector       &dst,
-              const TrilinosWrappers::MPI::Vector &src) const
+        vmult(FlowVector &dst, const FlowVector &src) const
         {
           solver.vmult(dst, src);
         }
@@ -40,24 +35,25 @@ namespace Spheroid
       {
         const StokesSolver &solver;
         void
-        vmult(TrilinosWrappers::MPI::Vector       &dst,
-              const TrilinosWrappers::MPI::Vector &src) const
+        vmult(FlowVector &dst, const FlowVector &src) const
         {
           solver.precondition(dst, src);
         }
       };
 
-      /// dst_i = a_i b_i on the local entries.
+      /// dst_i = a_i / b_i on the local entries.
       void
-      scale(TrilinosWrappers::MPI::Vector       &dst,
-            const TrilinosWrappers::MPI::Vector &a,
-            const TrilinosWrappers::MPI::Vector &b)
+      divide(FlowVector &dst, const FlowVector &a, const FlowVector &b)
       {
-        double       *d = dst.begin();
-        const double *x = a.begin();
-        const double *y = b.begin();
-        for (unsigned int i = 0; i < dst.locally_owned_size(); ++i)
-          d[i] = x[i] * y[i];
+        for (unsigned int block = 0; block < dst.n_blocks(); ++block)
+          {
+            double       *d = dst.block(block).begin();
+            const double *x = a.block(block).begin();
+            const double *y = b.block(block).begin();
+            for (unsigned int i = 0; i < dst.block(block).locally_owned_size();
+                 ++i)
+              d[i] = x[i] / y[i];
+          }
       }
 
       /// One locally owned row of a matrix, in global indices.
@@ -67,41 +63,6 @@ namespace Spheroid
         std::vector<types::global_dof_index> columns;
         std::vector<double>                  values;
       };
-
-      /// Reads the row of local index @p local_row of the full system split
-      /// into its velocity and its pressure columns, in block numbering;
-      /// returns the row's block.
-      unsigned int
-      read_split_row(const Epetra_CrsMatrix &matrix,
-                     const int               local_row,
-                     const BlockNumbering   &blocks,
-                     MatrixRow              &velocity_part,
-                     MatrixRow              &pressure_part)
-      {
-        int     n_entries;
-        double *values;
-        int    *local_columns;
-        matrix.ExtractMyRowView(local_row, n_entries, values, local_columns);
-        const types::global_dof_index row =
-          TrilinosWrappers::global_index(matrix.RowMap(), local_row);
-        velocity_part.index = pressure_part.index = blocks.index_in_block(row);
-        for (MatrixRow *part : {&velocity_part, &pressure_part})
-          {
-            part->columns.clear();
-            part->values.clear();
-          }
-        for (int k = 0; k < n_entries; ++k)
-          {
-            const types::global_dof_index column =
-              TrilinosWrappers::global_index(matrix.ColMap(), local_columns[k]);
-            MatrixRow &part =
-              (blocks.block_of(column) == velocity_block_index ? velocity_part :
-                                                                 pressure_part);
-            part.columns.push_back(blocks.index_in_block(column));
-            part.values.push_back(values[k]);
-          }
-        return blocks.block_of(row);
-      }
 
       /// Reads the row of local index @p local_row of the velocity block
       /// without its couplings to other velocity components
@@ -157,83 +118,17 @@ namespace Spheroid
 
 
     void
-    StokesSolver::reinit(const BlockNumbering                 &numbering,
+    StokesSolver::reinit(const IndexSet                       &velocity_dofs,
+                         const IndexSet                       &pressure_dofs,
                          const std::vector<std::vector<bool>> &modes,
                          const MPI_Comm                        communicator)
     {
-      AssertDimension(numbering.n_blocks(), 2);
-      blocks         = numbering;
-      velocity_owned = blocks.locally_owned_in_block(velocity_block_index);
-      pressure_owned = blocks.locally_owned_in_block(pressure_block_index);
+      velocity_owned = velocity_dofs;
+      pressure_owned = pressure_dofs;
       constant_modes = modes;
       comm           = communicator;
-      reset();
-    }
-
-
-
-    void
-    StokesSolver::reset()
-    {
-      patterns_made = false;
-      system        = nullptr;
-    }
-
-
-
-    void
-    StokesSolver::make_block_patterns(const Matrix &matrix)
-    {
-      const Epetra_CrsMatrix           &epetra   = matrix.trilinos_matrix();
-      const Epetra_Map                 &full_map = epetra.RowMap();
-      TrilinosWrappers::SparsityPattern velocity_pattern(velocity_owned,
-                                                         velocity_owned,
-                                                         comm);
-      TrilinosWrappers::SparsityPattern gradient_pattern(velocity_owned,
-                                                         pressure_owned,
-                                                         comm);
-      TrilinosWrappers::SparsityPattern divergence_pattern(pressure_owned,
-                                                           velocity_owned,
-                                                           comm);
-      const auto add = [](TrilinosWrappers::SparsityPattern &pattern,
-                          const MatrixRow                   &part) {
-        pattern.add_entries(part.index,
-                            part.columns.begin(),
-                            part.columns.end());
-      };
-      MatrixRow velocity_part, pressure_part;
-      for (int r = 0; r < epetra.NumMyRows(); ++r)
-        if (read_split_row(epetra, r, blocks, velocity_part, pressure_part) ==
-            velocity_block_index)
-          {
-            add(velocity_pattern, velocity_part);
-            add(gradient_pattern, pressure_part);
-          }
-        else
-          add(divergence_pattern, velocity_part);
-      velocity_pattern.compress();
-      gradient_pattern.compress();
-      divergence_pattern.compress();
-      velocity_block.reinit(velocity_pattern);
-      gradient_block.reinit(gradient_pattern);
-      divergence_block.reinit(divergence_pattern);
-      make_multigrid_pattern();
-
-      velocity_in_full.clear();
-      pressure_in_full.clear();
-      for (const types::global_dof_index i : velocity_owned)
-        velocity_in_full.push_back(full_map.LID(
-          static_cast<int>(blocks.global_index(velocity_block_index, i))));
-      for (const types::global_dof_index i : pressure_owned)
-        pressure_in_full.push_back(full_map.LID(
-          static_cast<int>(blocks.global_index(pressure_block_index, i))));
-
-      inverse_velocity_diagonal.reinit(velocity_owned, comm);
-      velocity_tmp.reinit(velocity_owned, comm);
-      velocity_tmp2.reinit(velocity_owned, comm);
-      pressure_tmp.reinit(pressure_owned, comm);
-      pressure_tmp2.reinit(pressure_owned, comm);
-      patterns_made = true;
+      patterns_made  = false;
+      system         = nullptr;
     }
 
 
@@ -311,41 +206,27 @@ namespace Spheroid
 
 
     void
-    StokesSolver::copy_blocks(const Matrix &matrix)
+    StokesSolver::copy_blocks(const FlowMatrix &matrix)
     {
-      const Epetra_CrsMatrix &epetra = matrix.trilinos_matrix();
-      velocity_block                 = 0;
-      gradient_block                 = 0;
-      divergence_block               = 0;
-      const auto set = [](Matrix &block, const MatrixRow &part) {
-        block.set(part.index,
-                  part.columns.size(),
-                  part.columns.data(),
-                  part.values.data());
-      };
-      double    largest_pressure_entry = 0;
-      MatrixRow velocity_part, pressure_part;
-      for (int r = 0; r < epetra.NumMyRows(); ++r)
-        if (read_split_row(epetra, r, blocks, velocity_part, pressure_part) ==
-            velocity_block_index)
-          {
-            set(velocity_block, velocity_part);
-            set(gradient_block, pressure_part);
-          }
-        else
-          {
-            set(divergence_block, velocity_part);
-            for (const double value : pressure_part.values)
-              largest_pressure_entry =
-                std::max(largest_pressure_entry, std::abs(value));
-          }
-      velocity_block.compress(VectorOperation::insert);
-      gradient_block.compress(VectorOperation::insert);
-      divergence_block.compress(VectorOperation::insert);
-      AssertThrow(Utilities::MPI::max(largest_pressure_entry, comm) == 0,
+      AssertDimension(matrix.n_block_rows(), 2);
+      AssertThrow(matrix.block(1, 1).linfty_norm() == 0,
                   ExcMessage("The iterative Stokes solver needs a zero "
                              "pressure block (Fluid solver/Pressure element "
                              "= discontinuous linear)."));
+      // Same pattern as the last copy: the values only.
+      velocity_block.copy_from(matrix.block(0, 0));
+      gradient_block.copy_from(matrix.block(0, 1));
+      divergence_block.copy_from(matrix.block(1, 0));
+      if (!patterns_made)
+        {
+          make_multigrid_pattern();
+          inverse_velocity_diagonal.reinit(velocity_owned, comm);
+          velocity_tmp.reinit(velocity_owned, comm);
+          velocity_tmp2.reinit(velocity_owned, comm);
+          pressure_tmp.reinit(pressure_owned, comm);
+          pressure_tmp2.reinit(pressure_owned, comm);
+          patterns_made = true;
+        }
     }
 
 
@@ -383,8 +264,9 @@ namespace Spheroid
         }
       velocity_scaling.compress(VectorOperation::insert);
       pressure_scaling.compress(VectorOperation::insert);
-      scaling.reinit(system->locally_owned_range_indices(), comm);
-      join(velocity_scaling, pressure_scaling, scaling);
+      scaling.reinit({velocity_owned, pressure_owned}, comm);
+      scaling.block(0) = velocity_scaling;
+      scaling.block(1) = pressure_scaling;
 
       // The blocks of the scaled system: A and L get a unit diagonal, and
       // the scaled BFBt needs no D^-1 (D = I).  The multigrid works on the
@@ -415,15 +297,12 @@ namespace Spheroid
         multigrid_data(true);
       velocity_data.constant_modes = constant_modes;
       // Three sweeps: on the decoupled block a sweep costs a third of one on
-      // A, and the third one saved more iterations than it cost (paper
-      // scene's R/16 octant, the first step: 78, 72 and 62 iterations for
-      // the first three solves against 89, 86 and 70 with two).
+      // A, and the third saves more outer iterations than it costs.
       velocity_data.smoother_sweeps = 3;
       copy_multigrid_block();
       velocity_multigrid.initialize(velocity_multigrid_block, velocity_data);
-      // The Laplacian's cycle with a Chebyshev smoother of degree 4 (as the
-      // single cycle for L^-1, on the first solve of the R/16 octant: 89
-      // FGMRES iterations against 205 with degree 2 and 94 with degree 6).
+      // The Laplacian's cycle with a Chebyshev smoother of degree 4: the
+      // single cycle for L^-1 needs a strong smoother (doc/fluid-model.md).
       TrilinosWrappers::PreconditionAMG::AdditionalData pressure_data =
         multigrid_data(false);
       pressure_data.smoother_sweeps = 4;
@@ -433,34 +312,26 @@ namespace Spheroid
 
 
     StokesSolver::Report
-    StokesSolver::solve(const Matrix &matrix,
-                        Vector       &x,
-                        const Vector &rhs,
-                        const bool    loose)
+    StokesSolver::solve(const FlowMatrix &matrix,
+                        FlowVector       &x,
+                        const FlowVector &rhs,
+                        const bool        loose)
     {
-      if (!patterns_made || system != &matrix)
-        make_block_patterns(matrix);
       system = &matrix;
       copy_blocks(matrix);
       build_preconditioner();
       full_tmp.reinit(x, true);
 
       // Solve S K S y = S b for y = S^-1 x.
-      Vector scaled_rhs(rhs), y(x);
-      scale(scaled_rhs, rhs, scaling);
-      {
-        double       *yy = y.begin();
-        const double *xx = x.begin();
-        const double *s  = scaling.begin();
-        for (unsigned int i = 0; i < y.locally_owned_size(); ++i)
-          yy[i] = xx[i] / s[i];
-      }
+      FlowVector scaled_rhs(rhs), y(x);
+      scaled_rhs.scale(scaling);
+      divide(y, x, scaling);
       const double  rhs_norm = scaled_rhs.l2_norm();
       Report        report;
       const double  reduction = loose ? std::sqrt(tolerance) : tolerance;
       SolverControl control(max_iterations, reduction * rhs_norm, false, false);
-      SolverFGMRES<Vector> fgmres(
-        control, SolverFGMRES<Vector>::AdditionalData(max_iterations));
+      SolverFGMRES<FlowVector> fgmres(
+        control, SolverFGMRES<FlowVector>::AdditionalData(max_iterations));
       try
         {
           fgmres.solve(ScaledSystem{*this},
@@ -476,39 +347,40 @@ namespace Spheroid
       report.iterations = control.last_step();
       report.relative_residual =
         rhs_norm > 0 ? control.last_value() / rhs_norm : 0.;
-      scale(x, y, scaling);
+      x = y;
+      x.scale(scaling);
       return report;
     }
 
 
 
     void
-    StokesSolver::vmult(Vector &dst, const Vector &src) const
+    StokesSolver::vmult(FlowVector &dst, const FlowVector &src) const
     {
-      scale(full_tmp, src, scaling);
+      full_tmp = src;
+      full_tmp.scale(scaling);
       system->vmult(dst, full_tmp);
-      scale(dst, dst, scaling);
+      dst.scale(scaling);
     }
 
 
 
     void
-    StokesSolver::precondition(Vector &dst, const Vector &src) const
+    StokesSolver::precondition(FlowVector &dst, const FlowVector &src) const
     {
       // On the scaled blocks (A, L with unit diagonals, D = I).
-      Vector &r_u = velocity_tmp, &r_p = pressure_tmp;
-      split(src, r_u, r_p);
+      Vector &r_u = velocity_tmp;
+      r_u         = src.block(0);
 
       // z_p = S^-1 r_p with S = -B A^-1 B^T.
       Vector &z_p = pressure_tmp2;
-      apply_schur_inverse(z_p, r_p);
+      apply_schur_inverse(z_p, src.block(1));
       z_p *= -1.;
       // z_u = A^-1 (r_u - B^T z_p).
       gradient_block.vmult(velocity_tmp2, z_p);
       r_u -= velocity_tmp2;
-      Vector z_u(velocity_tmp2);
-      velocity_multigrid.vmult(z_u, r_u);
-      join(z_u, z_p, dst);
+      velocity_multigrid.vmult(dst.block(0), r_u);
+      dst.block(1) = z_p;
     }
 
 
@@ -539,34 +411,5 @@ namespace Spheroid
 
 
 
-    void
-    StokesSolver::split(const Vector &full,
-                        Vector       &velocity,
-                        Vector       &pressure) const
-    {
-      const double *f = full.begin();
-      double       *u = velocity.begin();
-      double       *p = pressure.begin();
-      for (unsigned int k = 0; k < velocity_in_full.size(); ++k)
-        u[k] = f[velocity_in_full[k]];
-      for (unsigned int k = 0; k < pressure_in_full.size(); ++k)
-        p[k] = f[pressure_in_full[k]];
-    }
-
-
-
-    void
-    StokesSolver::join(const Vector &velocity,
-                       const Vector &pressure,
-                       Vector       &full) const
-    {
-      double       *f = full.begin();
-      const double *u = velocity.begin();
-      const double *p = pressure.begin();
-      for (unsigned int k = 0; k < velocity_in_full.size(); ++k)
-        f[velocity_in_full[k]] = u[k];
-      for (unsigned int k = 0; k < pressure_in_full.size(); ++k)
-        f[pressure_in_full[k]] = p[k];
-    }
   } // namespace Fluid
 } // namespace Spheroid

@@ -143,7 +143,7 @@ namespace Spheroid
       const ScalarSpace<dim>       &scalar_space,
       const Mapping<dim>           &mapping,
       const DoFHandler<dim>        &flow_dof_handler,
-      const Vector                 &velocity_field,
+      const FlowVector             &velocity_field,
       const double                  eps,
       const bool                    axisymmetric,
       TimerOutput                  &timer)

@@ -12,6 +12,7 @@
 #include <deal.II/lac/trilinos_vector.h>
 
 #include <spheroid/core/direct_solver.h>
+#include <spheroid/fluid/flow_vector.h>
 
 #include <string>
 #include <utility>
@@ -100,7 +101,7 @@ namespace Spheroid
       /// @p targets (ghosted).
       void
       transport(const dealii::DoFHandler<dim>     &flow_dofs,
-                const Vector                      &flow,
+                const FlowVector                  &flow,
                 const std::vector<const Vector *> &sources,
                 const std::vector<Vector *>       &targets,
                 const double                       dt,
@@ -109,7 +110,7 @@ namespace Spheroid
     private:
       void
       assemble_transport(const dealii::DoFHandler<dim>     &flow_dofs,
-                         const Vector                      &flow,
+                         const FlowVector                  &flow,
                          const std::vector<const Vector *> &sources,
                          std::vector<Vector>               &right_hand_sides,
                          const double                       dt);

@@ -7,7 +7,7 @@
 #include <deal.II/lac/trilinos_sparse_matrix.h>
 #include <deal.II/lac/trilinos_vector.h>
 
-#include <spheroid/core/dof_numbering.h>
+#include <spheroid/fluid/flow_vector.h>
 
 #include <memory>
 #include <vector>
@@ -45,9 +45,10 @@ namespace Spheroid
      * third as much, for about as many outer iterations (the full A still
      * enters FGMRES and the BFBt).
      *
-     * The blocks are copied out of the monolithic matrix at each solve; their
-     * sparsity patterns are kept until reset().  Needs a pressure without
-     * constraints (the discontinuous one), so that the pressure block is 0.
+     * Works on the velocity and pressure blocks of StokesProblem's
+     * layout; copies of the blocks are scaled in place.  Needs a pressure
+     * without constraints (the discontinuous one), so that the pressure
+     * block is 0.
      */
     class StokesSolver
     {
@@ -64,47 +65,40 @@ namespace Spheroid
       /// scaled right-hand side; @p max_iterations: FGMRES iterations.
       StokesSolver(const double tolerance, const unsigned int max_iterations);
 
-      /// Binds the solver to the block structure of the system: @p blocks
-      /// has two, the velocity (block 0) and the pressure (block 1);
-      /// @p constant_modes are those of the velocity
-      /// (DoFTools::extract_constant_modes) for its multigrid.
+      /// Binds the solver to the layout of the system: the locally owned
+      /// DoFs of the velocity (block 0) and the pressure (block 1), and the
+      /// velocity's @p constant_modes (DoFTools::extract_constant_modes)
+      /// for its multigrid.  Forgets the patterns of the last mesh.
       void
-      reinit(const BlockNumbering                 &blocks,
+      reinit(const dealii::IndexSet               &velocity_owned,
+             const dealii::IndexSet               &pressure_owned,
              const std::vector<std::vector<bool>> &constant_modes,
              const MPI_Comm                        comm);
-
-      /// Forgets the blocks' sparsity patterns (after a change of the
-      /// matrix's pattern; reinit() does it too).
-      void
-      reset();
 
       /// Solves matrix x = rhs; @p x (owned) is also the initial guess.
       /// @p loose: to the square root of the tolerance (for an iterate
       /// that only has to tell which points the plates push).
       Report
-      solve(const dealii::TrilinosWrappers::SparseMatrix &matrix,
-            dealii::TrilinosWrappers::MPI::Vector        &x,
-            const dealii::TrilinosWrappers::MPI::Vector  &rhs,
-            const bool                                    loose = false);
+      solve(const FlowMatrix &matrix,
+            FlowVector       &x,
+            const FlowVector &rhs,
+            const bool        loose = false);
 
       /// Applies the scaled system matrix (for the Krylov method).
       void
-      vmult(dealii::TrilinosWrappers::MPI::Vector       &dst,
-            const dealii::TrilinosWrappers::MPI::Vector &src) const;
+      vmult(FlowVector &dst, const FlowVector &src) const;
 
       /// Applies the scaled preconditioner (for the Krylov method).
       void
-      precondition(dealii::TrilinosWrappers::MPI::Vector       &dst,
-                   const dealii::TrilinosWrappers::MPI::Vector &src) const;
+      precondition(FlowVector &dst, const FlowVector &src) const;
 
     private:
       using Matrix = dealii::TrilinosWrappers::SparseMatrix;
       using Vector = dealii::TrilinosWrappers::MPI::Vector;
 
+      /// Copies the system's blocks; true if their pattern is new.
       void
-      copy_blocks(const Matrix &matrix);
-      void
-      make_block_patterns(const Matrix &matrix);
+      copy_blocks(const FlowMatrix &matrix);
       /// The pattern of velocity_multigrid_block (and component_of_column).
       void
       make_multigrid_pattern();
@@ -119,25 +113,16 @@ namespace Spheroid
       /// z = L^-1 r, approximately: one multigrid cycle.
       void
       apply_pressure_laplacian_inverse(Vector &z, const Vector &r) const;
-      void
-      split(const Vector &full, Vector &velocity, Vector &pressure) const;
-      void
-      join(const Vector &velocity, const Vector &pressure, Vector &full) const;
-
       double       tolerance;
       unsigned int max_iterations;
 
-      BlockNumbering blocks;
-      /// The locally owned DoFs of each block, in block numbering.
+      /// The locally owned DoFs of each block.
       dealii::IndexSet               velocity_owned, pressure_owned;
       std::vector<std::vector<bool>> constant_modes;
       MPI_Comm                       comm;
-      /// Local indices in the full vector of the local velocity and
-      /// pressure entries, in the blocks' order.
-      std::vector<int> velocity_in_full, pressure_in_full;
-      bool             patterns_made = false;
+      bool                           patterns_made = false;
 
-      const Matrix *system = nullptr;
+      const FlowMatrix *system = nullptr;
       Matrix        velocity_block, gradient_block, divergence_block;
       Matrix        pressure_laplacian;
       /// The velocity block without the couplings between velocity
@@ -147,13 +132,13 @@ namespace Spheroid
       std::vector<unsigned int> component_of_column;
       Vector                    inverse_velocity_diagonal;
       /// Diagonal scaling of the full system.
-      Vector scaling;
+      FlowVector scaling;
 
       dealii::TrilinosWrappers::PreconditionAMG velocity_multigrid;
       dealii::TrilinosWrappers::PreconditionAMG pressure_multigrid;
 
-      mutable Vector velocity_tmp, velocity_tmp2, pressure_tmp, pressure_tmp2;
-      mutable Vector full_tmp;
+      mutable Vector     velocity_tmp, velocity_tmp2, pressure_tmp, pressure_tmp2;
+      mutable FlowVector full_tmp;
     };
   } // namespace Fluid
 } // namespace Spheroid

@@ -79,7 +79,7 @@ namespace Spheroid
                      const ScalarSpace<dim>        &scalar_space,
                      const dealii::Mapping<dim>    &mapping,
                      const dealii::DoFHandler<dim> &flow_dof_handler,
-                     const Vector                  &velocity_field,
+                     const FlowVector              &velocity_field,
                      const double                   eps,
                      const bool                     axisymmetric,
                      dealii::TimerOutput           &timer);

@@ -1,0 +1,602 @@
+// The fluid's Stokes problem of one step: the block layout, the assembly
+// from the terms, the plates' contact iteration and the linear solves.
+//
+// The problem: with test function w (D(w) its symmetric gradient),
+//   bulk terms (ViscoelasticStokesTerm, InertiaTerm, SampleWeightTerm,
+//   AmbientPlateForcing) + surface terms on the zero level set Gamma
+//   (SurfaceTension, SurfaceContact) = 0,  continuity -int q div v = 0.
+// The force on the upper plate is the reaction of both plate terms.  In an
+// axisymmetric scene every integral carries 2 pi r.  See doc/fluid-model.md.
+
+#include <deal.II/base/utilities.h>
+#include <deal.II/dofs/dof_renumbering.h>
+#include <deal.II/dofs/dof_tools.h>
+#include <deal.II/fe/fe_dgp.h>
+#include <deal.II/fe/fe_q.h>
+#include <deal.II/hp/q_collection.h>
+#include <deal.II/lac/block_sparsity_pattern.h>
+#include <deal.II/lac/trilinos_sparsity_pattern.h>
+#include <deal.II/non_matching/fe_immersed_values.h>
+#include <deal.II/non_matching/quadrature_generator.h>
+#include <deal.II/numerics/vector_tools.h>
+
+#include <spheroid/fluid/field_tools.h>
+#include <spheroid/fluid/level_set.h>
+#include <spheroid/fluid/stokes_problem.h>
+
+#include <cmath>
+#include <iomanip>
+#include <sstream>
+
+namespace Spheroid
+{
+  namespace Fluid
+  {
+    using namespace dealii;
+
+    namespace
+    {
+      /// The pressure's finite element of Fluid solver/Pressure element.
+      template <int dim>
+      std::unique_ptr<FiniteElement<dim>>
+      pressure_element(const bool discontinuous)
+      {
+        if (discontinuous)
+          return std::make_unique<FE_DGP<dim>>(1);
+        return std::make_unique<FE_Q<dim>>(1);
+      }
+
+      /// A velocity field as the flow system's function (pressure 0).
+      template <int dim>
+      class FlowFromVelocity : public Function<dim>
+      {
+      public:
+        explicit FlowFromVelocity(const Function<dim> &velocity)
+          : Function<dim>(dim + 1)
+          , velocity(velocity)
+        {}
+
+        double
+        value(const Point<dim> &x, const unsigned int component) const override
+        {
+          return component < dim ? velocity.value(x, component) : 0.;
+        }
+
+      private:
+        const Function<dim> &velocity;
+      };
+    } // namespace
+
+
+
+    template <int dim>
+    StokesProblem<dim>::StokesProblem(const SimulationContext<dim> &context,
+                                      const FluidSolverParameters  &parameters,
+                                      const FluidLaw<3>            &law,
+                                      const Mapping<dim>           &mapping,
+                                      const ScalarSpace<dim> &scalar_space)
+      : context(context)
+      , parameters(parameters)
+      , law(law)
+      , mapping(mapping)
+      , scalar_space(scalar_space)
+      , fe(FE_Q<dim>(2),
+           dim,
+           *pressure_element<dim>(parameters.discontinuous_pressure),
+           1)
+      , dofs(context.triangulation)
+      , quadrature(3)
+      , ambient_forcing(context.contact.friction)
+      , surface_tension(context.physics.surface_tension)
+      , surface_contact(context.contact.friction)
+      , direct_solver(parameters.direct_solver,
+                      "Fluid solver/Direct solver",
+                      parameters.metis_ordering)
+      , iterative_solver(parameters.stokes_tolerance,
+                         parameters.max_stokes_iterations)
+    {
+      const PhysicsParameters &physics = context.physics;
+      bulk_terms.push_back(std::make_unique<ViscoelasticStokesTerm<dim>>(
+        law, parameters.ambient_viscosity));
+      if (physics.inertia)
+        bulk_terms.push_back(std::make_unique<InertiaTerm<dim>>(
+          physics.sample_density, physics.ambient_density));
+      if (physics.buoyant_weight_density() != 0)
+        bulk_terms.push_back(std::make_unique<SampleWeightTerm<dim>>(
+          physics.buoyant_weight_density()));
+    }
+
+
+
+    template <int dim>
+    void
+    StokesProblem<dim>::setup()
+    {
+      // The solver first: its factors refer to the old matrix and vectors.
+      direct_solver.reset();
+      const MPI_Comm comm = context.mpi_communicator;
+      dofs.distribute_dofs(fe);
+
+      // The layout: the iterative solver works on a velocity and a
+      // pressure block, numbered component-wise.
+      std::vector<unsigned int> block_of_component(dim + 1, 0);
+      if (parameters.iterative_stokes)
+        {
+          block_of_component[dim] = 1;
+          DoFRenumbering::component_wise(dofs, block_of_component);
+        }
+      const std::vector<types::global_dof_index> dofs_per_block =
+        DoFTools::count_dofs_per_fe_component(dofs, false, block_of_component);
+      const IndexSet all_owned = dofs.locally_owned_dofs();
+      IndexSet       all_relevant;
+      DoFTools::extract_locally_relevant_dofs(dofs, all_relevant);
+      owned.clear();
+      relevant.clear();
+      types::global_dof_index start = 0;
+      for (const types::global_dof_index n : dofs_per_block)
+        {
+          owned.push_back(all_owned.get_view(start, start + n));
+          relevant.push_back(all_relevant.get_view(start, start + n));
+          start += n;
+        }
+
+      // Symmetry planes: no flow through them; the other faces are open
+      // (traction free).
+      constraints.clear();
+      constraints.reinit(all_relevant);
+      DoFTools::make_hanging_node_constraints(dofs, constraints);
+      for (unsigned int d = 0; d < dim; ++d)
+        if (context.geometry.has_symmetry_plane(d))
+          {
+            ComponentMask mask(dim + 1, false);
+            mask.set(d, true);
+            VectorTools::interpolate_boundary_values(
+              mapping,
+              dofs,
+              Geometry::BoundaryId::symmetry_plane(d),
+              Functions::ZeroFunction<dim>(dim + 1),
+              constraints,
+              mask);
+          }
+      constraints.close();
+
+      TrilinosWrappers::BlockSparsityPattern sparsity(owned,
+                                                      owned,
+                                                      relevant,
+                                                      comm);
+      DoFTools::make_sparsity_pattern(dofs,
+                                      sparsity,
+                                      constraints,
+                                      false,
+                                      Utilities::MPI::this_mpi_process(comm));
+      sparsity.compress();
+      matrix.reinit(sparsity);
+      bulk_matrix.reinit(sparsity);
+      rhs.reinit(owned, comm);
+      bulk_rhs.reinit(owned, comm);
+      owned_solution.reinit(owned, comm);
+      current.reinit(owned, relevant, comm);
+      old.reinit(owned, relevant, comm);
+
+      if (parameters.iterative_stokes)
+        {
+          ComponentMask velocity(dim + 1, true);
+          velocity.set(dim, false);
+          std::vector<std::vector<bool>> constant_modes;
+          DoFTools::extract_constant_modes(dofs, velocity, constant_modes);
+          iterative_solver.reinit(owned[0], owned[1], constant_modes, comm);
+        }
+    }
+
+
+
+    template <int dim>
+    FlowVector
+    StokesProblem<dim>::owned_vector() const
+    {
+      return FlowVector(owned, context.mpi_communicator);
+    }
+
+
+
+    template <int dim>
+    void
+    StokesProblem<dim>::assemble_bulk(const FlowStep<dim>          &step,
+                                      const TransportedFields<dim> &transported)
+    {
+      TimerOutput::Scope scope(context.timer, "flow assembly");
+      std::vector<const FlowTerm<dim> *> terms;
+      for (const auto &term : bulk_terms)
+        terms.push_back(term.get());
+      if (!step.plates.plates.empty())
+        terms.push_back(&ambient_forcing);
+      const bool with_surface_tension = (context.physics.surface_tension != 0);
+
+      FlowScratch<dim> scratch(mapping,
+                               fe,
+                               scalar_space.fe(),
+                               quadrature,
+                               context.geometry,
+                               context.physics.inertia);
+      FlowCellSystem   cell_system(fe.n_dofs_per_cell());
+      // Quadrature on the zero level set of the transported phi in the
+      // cells it cuts (the generator keeps references: the collection must
+      // outlive it).
+      const hp::QCollection<1>                      surface_rule(QGauss<1>(3));
+      NonMatching::DiscreteQuadratureGenerator<dim> surface_generator(
+        surface_rule, scalar_space.dof_handler(), transported.level_set);
+
+      bulk_matrix = 0;
+      bulk_rhs    = 0;
+      for (const auto &cell : dofs.active_cell_iterators())
+        if (cell->is_locally_owned())
+          {
+            const auto scalar_cell =
+              same_cell<dim>(cell, scalar_space.dof_handler());
+            scratch.reinit(cell, scalar_cell, transported, old);
+            cell_system.clear();
+            for (unsigned int q = 0; q < scratch.n_points(); ++q)
+              {
+                scratch.select_point(q, step.smoothing_width);
+                for (const FlowTerm<dim> *term : terms)
+                  term->add(scratch, step, cell_system);
+              }
+            if (with_surface_tension &&
+                LevelSet<dim>::cuts(scalar_cell, transported.level_set))
+              {
+                TimerOutput::Scope scope(context.timer, "surface tension");
+                surface_generator.generate(cell);
+                const NonMatching::ImmersedSurfaceQuadrature<dim> &surface =
+                  surface_generator.get_surface_quadrature();
+                if (surface.size() > 0)
+                  {
+                    NonMatching::FEImmersedSurfaceValues<dim> values(
+                      mapping,
+                      fe,
+                      surface,
+                      update_values | update_gradients |
+                        update_quadrature_points | update_normal_vectors |
+                        update_JxW_values);
+                    values.reinit(typename DoFHandler<dim>::cell_iterator(cell));
+                    surface_tension.add(values,
+                                        context.geometry,
+                                        step,
+                                        cell_system);
+                  }
+              }
+            cell->get_dof_indices(cell_system.dof_indices);
+            constraints.distribute_local_to_global(cell_system.matrix,
+                                                   cell_system.rhs,
+                                                   cell_system.dof_indices,
+                                                   bulk_matrix,
+                                                   bulk_rhs);
+          }
+      bulk_matrix.compress(VectorOperation::add);
+      bulk_rhs.compress(VectorOperation::add);
+    }
+
+
+
+    template <int dim>
+    void
+    StokesProblem<dim>::assemble_contact_iterate(
+      const FlowStep<dim>          &step,
+      const TransportedFields<dim> &transported,
+      const bool                    first_iterate)
+    {
+      TimerOutput::Scope scope(context.timer, "flow contact assembly");
+      matrix.copy_from(bulk_matrix);
+      rhs = bulk_rhs;
+      // The copy leaves the vector in insert mode, and the first addition
+      // would then finish the insertion, a collective step, on the ranks
+      // with cut cells alone: finish it here on all.
+      rhs.compress(VectorOperation::insert);
+      // (The ambient parts follow from the final iterate.)
+      last_measures = FlowMeasures();
+      contact_set.begin_iterate(first_iterate);
+      if (step.plates.plates.empty())
+        return;
+
+      FlowCellSystem                    cell_system(fe.n_dofs_per_cell());
+      SurfaceContactTally               tally;
+      std::vector<Tensor<1, dim>>       velocity;
+      const FEValuesExtractors::Vector  velocity_part(0);
+      const hp::QCollection<1>          surface_rule(QGauss<1>(3));
+      NonMatching::DiscreteQuadratureGenerator<dim> surface_generator(
+        surface_rule, scalar_space.dof_handler(), transported.level_set);
+      for (const auto &cell : dofs.active_cell_iterators())
+        if (cell->is_locally_owned() &&
+            LevelSet<dim>::cuts(same_cell<dim>(cell,
+                                               scalar_space.dof_handler()),
+                                transported.level_set))
+          {
+            surface_generator.generate(cell);
+            const NonMatching::ImmersedSurfaceQuadrature<dim> &surface =
+              surface_generator.get_surface_quadrature();
+            if (surface.size() == 0)
+              continue;
+            NonMatching::FEImmersedSurfaceValues<dim> values(
+              mapping,
+              fe,
+              surface,
+              update_values | update_quadrature_points | update_JxW_values);
+            // The DoFHandler form of reinit, for the function values.
+            values.reinit(typename DoFHandler<dim>::cell_iterator(cell));
+            velocity.resize(surface.size());
+            values[velocity_part].get_function_values(current, velocity);
+            cell_system.clear();
+            surface_contact.add(values,
+                                velocity,
+                                context.geometry,
+                                step,
+                                contact_set,
+                                tally,
+                                cell_system);
+            cell->get_dof_indices(cell_system.dof_indices);
+            constraints.distribute_local_to_global(cell_system.matrix,
+                                                   cell_system.rhs,
+                                                   cell_system.dof_indices,
+                                                   matrix,
+                                                   rhs);
+          }
+      matrix.compress(VectorOperation::add);
+      rhs.compress(VectorOperation::add);
+
+      const MPI_Comm comm   = context.mpi_communicator;
+      last_measures.surface = tally.forces.summed(comm);
+      last_measures.active_points =
+        Utilities::MPI::sum(tally.active_points, comm);
+      last_measures.switched_points =
+        Utilities::MPI::sum(contact_set.n_switched(), comm);
+    }
+
+
+
+    template <int dim>
+    void
+    StokesProblem<dim>::measure_ambient_forces(
+      const FlowStep<dim>          &step,
+      const TransportedFields<dim> &transported)
+    {
+      last_measures.ambient = Contact::PlateForces();
+      if (step.plates.plates.empty())
+        return;
+      const FEValuesExtractors::Vector velocity(0);
+      FEValues<dim>                    flow_values(mapping,
+                                fe,
+                                quadrature,
+                                update_values | update_quadrature_points |
+                                  update_JxW_values);
+      FEValues<dim>                    scalar_values(mapping,
+                                  scalar_space.fe(),
+                                  quadrature,
+                                  update_values);
+      const unsigned int               n_q = quadrature.size();
+      std::vector<double>              level_set(n_q);
+      std::vector<Tensor<1, dim>>      v(n_q);
+      for (const auto &cell : dofs.active_cell_iterators())
+        if (cell->is_locally_owned())
+          {
+            flow_values.reinit(cell);
+            scalar_values.reinit(
+              same_cell<dim>(cell, scalar_space.dof_handler()));
+            scalar_values.get_function_values(transported.level_set, level_set);
+            flow_values[velocity].get_function_values(current, v);
+            for (unsigned int q = 0; q < n_q; ++q)
+              {
+                const Point<dim> &x = flow_values.quadrature_point(q);
+                const std::vector<Tensor<2, dim>> forcing =
+                  ambient_forcing.forcing(x, level_set[q], step);
+                const double JxW =
+                  flow_values.JxW(q) * context.geometry.measure_weight(x);
+                for (unsigned int k = 0; k < forcing.size(); ++k)
+                  {
+                    const Contact::RigidPlate &plate = step.plates.plates[k];
+                    Tensor<1, dim>             n;
+                    n[dim - 1] = plate.side;
+                    const Tensor<1, dim> v_plate =
+                      AmbientPlateForcing<dim>::plate_velocity(step, k);
+                    last_measures.ambient.add(plate,
+                                              step.plates,
+                                              (forcing[k] * (v[q] - v_plate)) *
+                                                n * JxW);
+                  }
+              }
+          }
+      last_measures.ambient =
+        last_measures.ambient.summed(context.mpi_communicator);
+    }
+
+
+
+    template <int dim>
+    bool
+    StokesProblem<dim>::solve_linear(const bool loose, FlowSolveReport &report)
+    {
+      TimerOutput::Scope scope(context.timer, "flow solve");
+      if (parameters.iterative_stokes)
+        {
+          // The last iterate (or step) is the initial guess.
+          owned_solution = current;
+          const StokesSolver::Report solve =
+            iterative_solver.solve(matrix, owned_solution, rhs, loose);
+          report.krylov_iterations += solve.iterations;
+          if (!solve.converged)
+            {
+              std::ostringstream message;
+              message << "the iterative Stokes solver reached only "
+                      << std::setprecision(3) << solve.relative_residual
+                      << " in " << solve.iterations
+                      << " iterations (Fluid solver/Maximum Stokes solver "
+                         "iterations)";
+              report.failure = message.str();
+              return false;
+            }
+        }
+      else
+        direct_solver.solve(matrix.block(0, 0),
+                            owned_solution.block(0),
+                            rhs.block(0));
+      constraints.distribute(owned_solution);
+      current = owned_solution;
+      return true;
+    }
+
+
+
+    template <int dim>
+    FlowSolveReport
+    StokesProblem<dim>::solve(const FlowStep<dim>          &step,
+                              const TransportedFields<dim> &transported)
+    {
+      // The contact iterates differ only in the contact on the surface.
+      // The iterative solver solves an iterate that follows a change of the
+      // pushed points loosely (it only decides which points are pushed),
+      // and solves again to the tolerance once the set stays.  The step's
+      // first solve is to the tolerance where the last step's first set
+      // held (then it is likely the step's only solve), and loose after a
+      // step whose set changed (where a compression's contact zone grows,
+      // nearly every step).
+      FlowSolveReport report;
+      assemble_bulk(step, transported);
+      const bool first_solve_loose = !set_held;
+      set_held                     = false;
+      bool set_changed             = false;
+      bool last_solve_loose        = false;
+      for (report.contact_iterations = 1;; ++report.contact_iterations)
+        {
+          assemble_contact_iterate(step,
+                                   transported,
+                                   report.contact_iterations == 1);
+          const unsigned int switched = last_measures.switched_points;
+          const bool settled = report.contact_iterations > 1 && switched == 0;
+          set_changed        = set_changed || switched > 0;
+          if (settled && !last_solve_loose)
+            break;
+          last_solve_loose =
+            parameters.iterative_stokes && !settled &&
+            (report.contact_iterations > 1 || first_solve_loose);
+          if (!solve_linear(last_solve_loose, report))
+            return report;
+          ++report.n_solves;
+          if (!std::isfinite(owned_solution.l2_norm()))
+            {
+              report.failure = "non-finite velocity";
+              return report;
+            }
+          if (report.contact_iterations == parameters.max_contact_iterations)
+            {
+              report.failure = "the plates' active set did not settle in " +
+                               std::to_string(report.contact_iterations) +
+                               " Stokes solves";
+              return report;
+            }
+        }
+      set_held = !set_changed;
+      contact_set.remember();
+      measure_ambient_forces(step, transported);
+      report.converged = true;
+      return report;
+    }
+
+
+
+    template <int dim>
+    void
+    StokesProblem<dim>::accept()
+    {
+      old = current;
+    }
+
+
+
+    template <int dim>
+    void
+    StokesProblem<dim>::reject()
+    {
+      current = old;
+    }
+
+
+
+    template <int dim>
+    void
+    StokesProblem<dim>::set_velocity(const Function<dim> &velocity)
+    {
+      AssertDimension(velocity.n_components, dim);
+      VectorTools::interpolate(mapping,
+                               dofs,
+                               FlowFromVelocity<dim>(velocity),
+                               owned_solution);
+      current = owned_solution;
+    }
+
+
+
+    template <int dim>
+    void
+    StokesProblem<dim>::prepare_for_mesh_change()
+    {
+      // The flows of t_n+1 (the next step's first iterate) and t_n (with
+      // inertia, its old velocity).
+      transfer = std::make_unique<Transfer>(dofs);
+      transfer->prepare_for_coarsening_and_refinement(
+        std::vector<const FlowVector *>{&current, &old});
+    }
+
+
+
+    template <int dim>
+    void
+    StokesProblem<dim>::finish_mesh_change()
+    {
+      std::vector<FlowVector>   values(2, owned_vector());
+      std::vector<FlowVector *> targets{&values[0], &values[1]};
+      transfer->interpolate(targets);
+      transfer.reset();
+      for (FlowVector &v : values)
+        constraints.distribute(v);
+      current = values[0];
+      old     = values[1];
+    }
+
+
+
+    template <int dim>
+    void
+    StokesProblem<dim>::prepare_for_serialization()
+    {
+      transfer = std::make_unique<Transfer>(dofs);
+      transfer->prepare_for_serialization(
+        std::vector<const FlowVector *>{&current, &old});
+    }
+
+
+
+    template <int dim>
+    void
+    StokesProblem<dim>::release_transfer()
+    {
+      transfer.reset();
+    }
+
+
+
+    template <int dim>
+    void
+    StokesProblem<dim>::deserialize()
+    {
+      std::vector<FlowVector>   values(2, owned_vector());
+      std::vector<FlowVector *> targets{&values[0], &values[1]};
+      Transfer                  loaded(dofs);
+      loaded.deserialize(targets);
+      current = values[0];
+      old     = values[1];
+    }
+
+
+
+    template class StokesProblem<2>;
+    template class StokesProblem<3>;
+  } // namespace Fluid
+} // namespace Spheroid
