@@ -170,14 +170,16 @@ namespace Spheroid
         if (locally_owned_dofs.is_element(dof))
           vertical_dofs.emplace_back(dof, point[dim - 1]);
 
-      // Penalty stiffness from the smallest free-surface face.
+      // Penalty stiffness from the cell size at the contact surface: the
+      // shortest edge of the free-surface faces (the fluid's h is the edge
+      // of its smallest cell, which lies at its surface).
       double h = std::numeric_limits<double>::max();
       for (const auto &cell : dof_handler.active_cell_iterators())
         if (cell->is_locally_owned())
           for (const auto &face : cell->face_iterators())
             if (face->at_boundary() &&
                 face->boundary_id() == Geometry::BoundaryId::free_surface)
-              h = std::min(h, face->diameter());
+              h = std::min(h, face->minimum_vertex_distance());
       h                 = Utilities::MPI::min(h, comm);
       penalty_cell_size = h;
       normal_penalty =
