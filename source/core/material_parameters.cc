@@ -4,6 +4,34 @@
 
 namespace Spheroid
 {
+  namespace
+  {
+    /// A positive number of seconds or inf: Patterns::Double does not read
+    /// "inf", so the entry is Patterns::Anything and is checked here.
+    double
+    parse_remodelling_time(const std::string &text)
+    {
+      const std::string value = dealii::Utilities::trim(text);
+      const std::string error =
+        "Material/Remodelling time must be a positive time [s] or inf, not '" +
+        value + "'.";
+      double time = 0;
+      try
+        {
+          time = dealii::Utilities::string_to_double(value);
+        }
+      catch (...)
+        {
+          AssertThrow(false, dealii::ExcMessage(error));
+        }
+      // Also rejects nan, which string_to_double reads.
+      AssertThrow(time > 0, dealii::ExcMessage(error));
+      return time;
+    }
+  } // namespace
+
+
+
   void
   MaterialParameters::declare_parameters(dealii::ParameterHandler &prm)
   {
@@ -33,6 +61,13 @@ namespace Spheroid
                       Double(0, 1),
                       "Retardation ratio lambda2 / lambda1 of the fluid model, "
                       "in [0, 1). The solid model ignores it.");
+    prm.declare_entry(
+      "Remodelling time",
+      "inf",
+      Anything(),
+      "Fluid model only: time lambda_r [s] with which the equilibrium "
+      "branch's tensor B relaxes towards I (tissue remodelling), > 0; "
+      "inf (the paper's law) keeps B for ever. The solid model ignores it.");
     prm.declare_entry("Prony series",
                       "",
                       Anything(),
@@ -51,12 +86,13 @@ namespace Spheroid
   MaterialParameters::parse_parameters(dealii::ParameterHandler &prm)
   {
     prm.enter_subsection("Material");
-    youngs_modulus          = prm.get_double("Young's modulus");
-    poissons_ratio          = prm.get_double("Poisson's ratio");
-    alpha                   = prm.get_double("Alpha");
-    relaxation_time         = prm.get_double("Relaxation time");
-    beta                    = prm.get_double("Beta");
-    const std::string prony = prm.get("Prony series");
+    youngs_modulus                = prm.get_double("Young's modulus");
+    poissons_ratio                = prm.get_double("Poisson's ratio");
+    alpha                         = prm.get_double("Alpha");
+    relaxation_time               = prm.get_double("Relaxation time");
+    beta                          = prm.get_double("Beta");
+    const std::string remodelling = prm.get("Remodelling time");
+    const std::string prony       = prm.get("Prony series");
     prm.leave_subsection();
 
     using dealii::ExcMessage;
@@ -67,6 +103,7 @@ namespace Spheroid
     AssertThrow(relaxation_time > 0,
                 ExcMessage("Material/Relaxation time must be positive."));
     AssertThrow(beta < 1, ExcMessage("Material/Beta must lie in [0, 1)."));
+    remodelling_time = parse_remodelling_time(remodelling);
 
     prony_series.clear();
     double sum_g = 0;

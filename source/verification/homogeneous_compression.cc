@@ -42,6 +42,13 @@ namespace Spheroid
                    {(1 - alpha) * (1 - beta) * G0, material.relaxation_time}};
       solution.solvent_viscosity =
         (1 - alpha) * beta * material.relaxation_time * G0;
+      // A finite remodelling time makes the spring a second Maxwell branch:
+      // B obeys the same law as A1 with lambda_r.
+      if (std::isfinite(material.remodelling_time) && alpha > 0)
+        {
+          solution.equilibrium_modulus = 0;
+          solution.branches.push_back({alpha * G0, material.remodelling_time});
+        }
       return solution;
     }
 

@@ -19,8 +19,9 @@ namespace Spheroid
    * The material entries shared by both models (subsection "Material"):
    * instantaneous Young's modulus E0 and Poisson's ratio, the long-term
    * fraction alpha = G_inf/G0, the relaxation time lambda1 and, for the fluid,
-   * the retardation ratio beta.  An optional explicit Prony series replaces
-   * alpha and lambda1 for the solid.
+   * the retardation ratio beta and the remodelling time lambda_r of the
+   * equilibrium branch (infinite by default).  An optional explicit Prony
+   * series replaces alpha and lambda1 for the solid.
    */
   struct MaterialParameters
   {
@@ -67,6 +68,8 @@ namespace Spheroid
     double alpha           = 0.2;
     double relaxation_time = 10;
     double beta            = 0.2;
+    /// lambda_r [s] of the fluid's B; infinite: B never relaxes.
+    double remodelling_time = std::numeric_limits<double>::infinity();
     /// Pairs (g_i, tau_i) with G_i = g_i G0; empty: use alpha, lambda1.
     std::vector<std::pair<double, double>> prony_series;
   };

@@ -16,14 +16,15 @@ namespace Spheroid
      * (doc/fluid-model.md):
      *
      *   tau = 2 eta_s D + G_inf (B - I) + G_m (A1 - I),
-     *   upper-convected derivative of B  = 0,
+     *   upper-convected derivative of B  = (I - B) / lambda_r,
      *   upper-convected derivative of A1 = (I - A1) / lambda1,
      *
      * with G_inf = alpha G0, G_m = (1 - alpha)(1 - beta) G0,
      * eta_s = (1 - alpha) beta lambda1 G0 and G0 = E0 / 3 (the fluid is
-     * incompressible whatever Poisson's ratio says).  B is the left
-     * Cauchy-Green tensor of the whole deformation, A1 the paper's Maxwell
-     * tensor.
+     * incompressible whatever Poisson's ratio says).  A1 is the paper's
+     * Maxwell tensor.  The remodelling time lambda_r is infinite in the
+     * paper: B is then the left Cauchy-Green tensor of the whole
+     * deformation; a finite lambda_r lets the equilibrium branch forget it.
      */
     struct FluidModuli
     {
@@ -33,6 +34,7 @@ namespace Spheroid
       double equilibrium_modulus;   ///< G_inf [Pa]
       double maxwell_modulus;       ///< G_m [Pa]
       double relaxation_time;       ///< lambda1 [s]
+      double remodelling_time;      ///< lambda_r [s], infinite: none
       double solvent_viscosity;     ///< eta_s [Pa s]
       /// k of A2 = (1 - k) B + k A1 (the paper's second tensor).
       double paper_blend;
@@ -70,12 +72,14 @@ namespace Spheroid
      * (I - dt L/2)^-1 (I + dt L/2): second order, exact for shear, and
      * M X M^T stays positive definite for any positive definite X.  Then
      *
-     *   B_new  = M B M^T,
+     *   B_new  = decay_r M B M^T + weight_old_r M M^T + weight_new_r I,
      *   A1_new = decay M A1 M^T + weight_old M M^T + weight_new I,
      *
      * which is the exact solution of the relaxation in the frame convected
      * over the step (there, A1 obeys dY/dt = (M^-1 M^-T - Y)/lambda1, the
-     * solid's law for H) with M^-1 M^-T taken linear over the step.  The
+     * solid's law for H) with M^-1 M^-T taken linear over the step; B does
+     * the same with lambda_r (weights with the subscript r), and without
+     * remodelling (lambda_r infinite) its update is B_new = M B M^T.  The
      * update is stable for any lambda1/dt and tends to the Newtonian limit
      * A1 - I = 2 lambda1 D for lambda1 << dt.
      *
@@ -127,9 +131,17 @@ namespace Spheroid
       paper_tensor(const ElasticTensors<dim> &tensors) const;
 
     private:
+      /// M X M^T for the step deformation M.
+      static dealii::SymmetricTensor<2, dim>
+      push_forward(const dealii::Tensor<2, dim>          &M,
+                   const dealii::SymmetricTensor<2, dim> &X);
+
       FluidModuli        moduli_;
       double             time_step;
       ExponentialWeights weights;
+      /// Whether B relaxes (lambda_r finite), and its weights if it does.
+      bool               remodels;
+      ExponentialWeights remodelling_weights;
     };
   } // namespace Fluid
 } // namespace Spheroid

@@ -44,7 +44,8 @@ namespace Spheroid
      * plates, free it moves with the rate that makes the stress vanish,
      * e = -(elastic stress) / (3 or 4 eta_s); the sample is in contact while
      * it touches a plate and would move towards it faster than the plate
-     * (the plates push, never pull).
+     * (the plates push, never pull).  A finite remodelling time lambda_r
+     * turns the spring into a second Maxwell branch G_inf, lambda_r.
      */
     class HomogeneousCompression
     {
