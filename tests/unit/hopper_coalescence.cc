@@ -4,7 +4,7 @@
 //  - t(nu) = (pi eta R_f / (2 gamma)) int_{nu^2}^1 dk / (k sqrt(1 + k^2) K(k))
 //    against the integral computed independently in Python (mpmath.quad at
 //    40 digits with mpmath.ellipk(k^2), in x = ln k; scipy.integrate.quad
-//    with scipy.special.ellipk(k^2) in k agrees to 6e-15), to 1e-12 at
+//    with scipy.special.ellipk(k^2) in k agrees to 1e-14), to 1e-12 at
 //    eight nu from 0.999 to 0.01;
 //  - K(k) by the arithmetic-geometric mean against std::comp_ellint_1;
 //  - nu(t(nu)) = nu to 1e-13, from nu = 1 - 1e-7 to 1e-4;
