@@ -467,7 +467,11 @@ namespace Spheroid
       const ModelRegistration<FluidModel>
         registration("fluid",
                      "Eulerian viscoelastic fluid with a free surface",
-                     {"Young's modulus", "Alpha", "Relaxation time", "Beta"});
+                     {"Young's modulus",
+                      "Alpha",
+                      "Relaxation time",
+                      "Beta",
+                      "Remodelling time"});
     }
   } // namespace Fluid
 } // namespace Spheroid
