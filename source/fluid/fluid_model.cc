@@ -71,6 +71,15 @@ namespace Spheroid
       // With creeping flow and only open (traction-free) box faces left, the
       // whole box's content could move; inertia gives the flow a frame.
       AssertThrow(!context.physics.has_net_weight() ||
+                    context.geometry.shape().between_plates() ||
+                    context.physics.inertia,
+                  ExcMessage("Physics/Gravity: Geometry/Shape = " +
+                             context.geometry.shape_name() +
+                             " has no plates, and with creeping flow nothing "
+                             "holds the box's content (its faces are open); "
+                             "set Physics/Inertia = true or equal "
+                             "densities."));
+      AssertThrow(!context.physics.has_net_weight() ||
                     context.schedule.release !=
                       Loading::Release::instantaneous ||
                     context.physics.inertia,
@@ -338,6 +347,14 @@ namespace Spheroid
         geometry.force_factor() *
           (measures.surface.reported_lower(geometry.is_reduced()) +
            measures.ambient.reported_lower(geometry.is_reduced())));
+      if (!geometry.shape().between_plates())
+        {
+          // Fusion: the doublet's neck lies in the mid-plane by symmetry.
+          statistics.add_value("neck_radius",
+                               interface.mid_plane_radius(fields.level_set));
+          statistics.add_value("length",
+                               geometry.height_from_extent(lowest, highest));
+        }
       const auto [left, right] = interface.extent(fields.level_set, 0);
       statistics.add_value("width", geometry.width_from_extent(left, right));
       statistics.add_value("volume", geometry.volume_factor() * volume);

@@ -13,6 +13,7 @@
 #include <spheroid/fluid/level_set.h>
 
 #include <cmath>
+#include <set>
 #include <limits>
 
 namespace Spheroid
@@ -171,6 +172,53 @@ namespace Spheroid
       owned.compress(VectorOperation::insert);
       space.constraints().distribute(owned);
       level_set = owned;
+    }
+
+
+
+    template <int dim>
+    double
+    LevelSet<dim>::mid_plane_radius(const Vector &level_set) const
+    {
+      // phi is linear along an edge of a Q1 cell: each edge in the plane
+      // whose ends have opposite signs holds one point of the section's
+      // boundary.  An edge two cells share counts once on a rank.
+      const unsigned int z = dim - 1;
+      std::set<std::pair<types::global_dof_index, types::global_dof_index>>
+             seen;
+      double sum = 0, count = 0;
+      for (const auto &cell : space.dof_handler().active_cell_iterators())
+        if (cell->is_locally_owned())
+          {
+            const double tolerance = 1e-8 * cell->diameter();
+            for (unsigned int l = 0; l < GeometryInfo<dim>::lines_per_cell; ++l)
+              {
+                const unsigned int a =
+                  GeometryInfo<dim>::line_to_cell_vertices(l, 0);
+                const unsigned int b =
+                  GeometryInfo<dim>::line_to_cell_vertices(l, 1);
+                const Point<dim> &x_a = cell->vertex(a);
+                const Point<dim> &x_b = cell->vertex(b);
+                if (std::abs(x_a[z]) > tolerance || std::abs(x_b[z]) > tolerance)
+                  continue;
+                const types::global_dof_index i = cell->vertex_dof_index(a, 0);
+                const types::global_dof_index j = cell->vertex_dof_index(b, 0);
+                if (!seen.insert(std::minmax(i, j)).second)
+                  continue;
+                const double phi_a = level_set(i);
+                const double phi_b = level_set(j);
+                if (!(phi_a * phi_b < 0))
+                  continue;
+                const Point<dim> x = x_a + (x_b - x_a) * (phi_a / (phi_a - phi_b));
+                double           r2 = 0;
+                for (unsigned int d = 0; d < z; ++d)
+                  r2 += x[d] * x[d];
+                sum += std::sqrt(r2);
+                count += 1;
+              }
+          }
+      count = Utilities::MPI::sum(count, comm);
+      return count > 0 ? Utilities::MPI::sum(sum, comm) / count : 0.;
     }
 
 

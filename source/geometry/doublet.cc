@@ -87,6 +87,12 @@ namespace Spheroid
         return false;
       }
 
+      bool
+      between_plates() const override
+      {
+        return false;
+      }
+
     private:
       static HopperShape
       checked_shape(const double neck, const double equivalent_radius)

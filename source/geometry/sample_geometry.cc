@@ -149,9 +149,9 @@ namespace Spheroid
     {
       const double       half_gap = 0.5 * (initial_height() - approach);
       Contact::PlatePair pair;
-      pair.present = present;
+      pair.present = present && sample_shape->between_plates();
       pair.upper   = {half_gap, +1};
-      if (present)
+      if (pair.present)
         {
           pair.plates.push_back(pair.upper);
           if (!is_reduced())

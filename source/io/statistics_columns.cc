@@ -62,6 +62,14 @@ namespace Spheroid
          "count",
          "fluid: surface points that the plates push in this step"},
         {"width", "m", "fluid: the sample's extent sideways"},
+        {"neck_radius",
+         "m",
+         "fusion (a shape without plates): the smallest radius of the "
+         "sample across the z axis between the two centres, measured in the "
+         "mid-plane z = 0 (planar 2D: the half-width)"},
+        {"length",
+         "m",
+         "fusion (a shape without plates): the sample's extent along z"},
         {"mean_sample_pressure",
          "Pa",
          "fluid: mean pressure in the sample, away from its smoothed "

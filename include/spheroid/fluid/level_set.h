@@ -84,6 +84,13 @@ namespace Spheroid
       keep_out_of_plates(Vector                   &level_set,
                          const Contact::PlatePair &plates) const;
 
+      /// The radius of the sample's section by the mid-plane x_(dim-1) = 0
+      /// (planar 2D: its half-width): the mean distance from the z axis of
+      /// the zero crossings of phi along the mesh edges in that plane.  The
+      /// neck of a symmetric doublet; 0 if phi does not change sign there.
+      double
+      mid_plane_radius(const Vector &level_set) const;
+
       /// Lowest and highest coordinate @p direction of the sample.
       std::pair<double, double>
       extent(const Vector      &level_set,

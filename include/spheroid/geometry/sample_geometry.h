@@ -75,7 +75,8 @@ namespace Spheroid
       }
 
       /// The plates for a given approach @p d of the upper plate; with octant
-      /// symmetry only the upper plate (the lower one is the mirror image).
+      /// symmetry only the upper plate (the lower one is the mirror image);
+      /// none for a shape that is not between plates.
       Contact::PlatePair
       plates(const double approach, const bool present) const;
 

@@ -90,6 +90,15 @@ namespace Spheroid
       virtual bool
       has_sample_mesh() const = 0;
 
+      /// Whether the scene has the plates of subsection Loading; a shape
+      /// without them (the fusion doublet) moves under its own forces
+      /// alone, and its statistics add the neck and the length.
+      virtual bool
+      between_plates() const
+      {
+        return true;
+      }
+
       /// The coarse mesh of the computed part of the sample.
       virtual void
       create_coarse_mesh(dealii::Triangulation<dim> &tria) const;
