@@ -158,6 +158,7 @@ namespace Spheroid
               constraints,
               mask);
           }
+      anchor_free_translations(all_relevant);
       constraints.close();
 
       TrilinosWrappers::BlockSparsityPattern sparsity(owned,
@@ -185,6 +186,70 @@ namespace Spheroid
           std::vector<std::vector<bool>> constant_modes;
           DoFTools::extract_constant_modes(dofs, velocity, constant_modes);
           iterative_solver.reinit(owned[0], owned[1], constant_modes, comm);
+        }
+    }
+
+
+
+    template <int dim>
+    void
+    StokesProblem<dim>::anchor_free_translations(const IndexSet &relevant_dofs)
+    {
+      // Without plates and with open (traction-free) box faces, a uniform
+      // translation of the box's whole content along a direction without a
+      // symmetry plane costs nothing: the Stokes system is singular, and a
+      // direct solver returns an arbitrary drift.  The symmetric sample's
+      // velocity along x_d vanishes on the plane x_d = 0, so one velocity
+      // DoF in that plane, the farthest from the sample, is held at zero:
+      // that fixes the translation and leaves the symmetric flow alone.
+      if (context.geometry.shape().between_plates())
+        return;
+      const MPI_Comm                 comm = context.mpi_communicator;
+      const FiniteElement<dim>      &velocity_fe = fe.base_element(0);
+      std::vector<types::global_dof_index> dof_indices(fe.n_dofs_per_cell());
+      for (unsigned int d = 0; d < dim; ++d)
+        {
+          if (context.geometry.has_symmetry_plane(d))
+            continue;
+          // The candidate of this rank: the largest distance from the
+          // origin, then the smallest index.
+          double                  farthest = -1;
+          types::global_dof_index chosen   = numbers::invalid_dof_index;
+          for (const auto &cell : dofs.active_cell_iterators())
+            if (cell->is_locally_owned())
+              {
+                cell->get_dof_indices(dof_indices);
+                const double tolerance = 1e-8 * cell->diameter();
+                for (unsigned int i = 0; i < fe.n_dofs_per_cell(); ++i)
+                  {
+                    const auto [component, index] =
+                      fe.system_to_component_index(i);
+                    if (component != d)
+                      continue;
+                    const Point<dim> x = mapping.transform_unit_to_real_cell(
+                      cell, velocity_fe.unit_support_point(index));
+                    if (std::abs(x[d]) > tolerance)
+                      continue;
+                    const double r = x.norm();
+                    if (r > farthest * (1 + 1e-12) ||
+                        (r > farthest * (1 - 1e-12) &&
+                         dof_indices[i] < chosen))
+                      {
+                        farthest = std::max(farthest, r);
+                        chosen   = dof_indices[i];
+                      }
+                  }
+              }
+          const double largest = Utilities::MPI::max(farthest, comm);
+          const types::global_dof_index anchor = Utilities::MPI::min(
+            farthest >= largest * (1 - 1e-12) ? chosen :
+                                                numbers::invalid_dof_index,
+            comm);
+          AssertThrow(anchor != numbers::invalid_dof_index,
+                      ExcInternalError());
+          if (relevant_dofs.is_element(anchor) &&
+              !constraints.is_constrained(anchor))
+            constraints.add_line(anchor);
         }
     }
 
@@ -244,7 +309,8 @@ namespace Spheroid
             if (with_surface_tension &&
                 LevelSet<dim>::cuts(scalar_cell, transported.level_set))
               {
-                TimerOutput::Scope scope(context.timer, "surface tension");
+                // (No timer section here: its start is collective, and
+                // only the ranks with cut cells get here.)
                 surface_generator.generate(cell);
                 const NonMatching::ImmersedSurfaceQuadrature<dim> &surface =
                   surface_generator.get_surface_quadrature();

@@ -152,6 +152,11 @@ namespace Spheroid
       release_transfer();
 
     private:
+      /// Holds one velocity DoF of each direction that nothing else fixes
+      /// (a scene without plates) at zero.
+      void
+      anchor_free_translations(const dealii::IndexSet &relevant_dofs);
+
       using Transfer =
         dealii::parallel::distributed::SolutionTransfer<dim, FlowVector>;
 
