@@ -29,6 +29,7 @@ scripts/report-work-precision.py --prm prm/paper-solid-slow-release.prm \
   --out $reports/work-precision
 scripts/report-stability.py --out $reports/stability
 scripts/report-fit.py --out $reports/fit
+scripts/report-fusion.py --ranks 2 --out $reports/fusion
 
 # The fluid's cases where the ambient medium pulled on the plate, again
 # with an ambient medium 100 times thinner.

@@ -13,7 +13,7 @@ planar), then writes to OUT/:
                     (needs ParaView's pvbatch; skipped without it)
   von-mises.png     the von Mises stress q at the end time
   summary.csv       the table of the report
-  run/              the run's statistics.csv and fields
+  runs/             the run's statistics.csv and fields
 
   scripts/report-fusion.py --ranks 2 --out doc/reports/fusion
   scripts/report-fusion.py --prm my-fusion.prm --out /tmp/fusion
@@ -267,7 +267,7 @@ def main():
         raise ReportError(f"{args.prm}: Geometry/Shape is not doublet")
 
     out = os.path.abspath(args.out)
-    run_dir = os.path.join(out, "run")
+    run_dir = os.path.join(out, "runs")
     os.makedirs(run_dir, exist_ok=True)
     scene = os.path.join(run_dir, "scene.prm")
     with open(scene, "w") as f:
@@ -335,7 +335,7 @@ orientation only: Hopper's solution is exact for two cylinders in planar
 flow, Frenkel's law an estimate of the early sintering of spheres, and the
 elastic branches make the start of a viscoelastic fusion faster than the
 viscosity alone allows.  The numbers behind the figures are in
-<code>summary.csv</code> and <code>run/statistics.csv</code>.</p>
+<code>summary.csv</code> and <code>runs/statistics.csv</code>.</p>
 <h2>Neck and length</h2>
 <img src="neck.png" alt="neck"> <img src="length.png" alt="length">
 <h2>Shapes and stress</h2>
