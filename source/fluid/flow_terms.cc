@@ -12,10 +12,10 @@ namespace Spheroid
     using namespace dealii;
 
     template <int dim>
-    FlowScratch<dim>::FlowScratch(const Mapping<dim>                  &mapping,
-                                  const FESystem<dim>                 &flow_fe,
-                                  const FiniteElement<dim>            &scalar_fe,
-                                  const Quadrature<dim>               &quadrature,
+    FlowScratch<dim>::FlowScratch(const Mapping<dim>       &mapping,
+                                  const FESystem<dim>      &flow_fe,
+                                  const FiniteElement<dim> &scalar_fe,
+                                  const Quadrature<dim>    &quadrature,
                                   const Geometry::SampleGeometry<dim> &geometry,
                                   const bool with_old_velocity)
       : geometry(geometry)
@@ -119,9 +119,9 @@ namespace Spheroid
       const SymmetricTensor<2, dim> tau_start =
         leading_block<dim>(predictor.stress_at_start);
 
-      const unsigned int n_nodes = s.N.size();
-      const auto        &dofs    = s.node_dofs;
-      FullMatrix<double> &A      = cell.matrix;
+      const unsigned int          n_nodes = s.N.size();
+      const auto                 &dofs    = s.node_dofs;
+      FullMatrix<double>         &A       = cell.matrix;
       std::vector<Tensor<1, dim>> Qg(n_nodes);
       for (unsigned int I = 0; I < n_nodes; ++I)
         Qg[I] = Q * s.g[I];
@@ -133,7 +133,8 @@ namespace Spheroid
             cell.rhs(dofs[I][a]) -= H * tau_g[a] * JxW;
           for (unsigned int J = 0; J < n_nodes; ++J)
             {
-              const double diagonal = eta * (s.g[I] * s.g[J]) + H * (Qg[J] * s.g[I]);
+              const double diagonal =
+                eta * (s.g[I] * s.g[J]) + H * (Qg[J] * s.g[I]);
               for (unsigned int a = 0; a < dim; ++a)
                 for (unsigned int b = 0; b < dim; ++b)
                   A(dofs[I][a], dofs[J][b]) +=
@@ -195,8 +196,7 @@ namespace Spheroid
       for (unsigned int I = 0; I < s.N.size(); ++I)
         {
           for (unsigned int a = 0; a < dim; ++a)
-            cell.rhs(s.node_dofs[I][a]) +=
-              rho * v_old[a] / dt * s.N[I] * s.JxW;
+            cell.rhs(s.node_dofs[I][a]) += rho * v_old[a] / dt * s.N[I] * s.JxW;
           for (unsigned int J = 0; J < s.N.size(); ++J)
             {
               const double value =
@@ -284,8 +284,8 @@ namespace Spheroid
                                   FlowCellSystem         &cell) const
     {
       // P (v - v_p): the matrix P and the velocity it pulls towards.
-      Tensor<2, dim> P;
-      Tensor<1, dim> P_vp;
+      Tensor<2, dim>                    P;
+      Tensor<1, dim>                    P_vp;
       const std::vector<Tensor<2, dim>> P_k =
         forcing(s.x, s.scalars.level_set[s.q], step);
       bool acts = false;

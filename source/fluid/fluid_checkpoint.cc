@@ -83,9 +83,9 @@ namespace Spheroid
       scalar_checkpoint_transfer.reset();
       flow.release_transfer();
       FluidRankState<dim> state;
-      state.initial_volume = interface.get_target_volume();
-      state.base_level     = base_level;
-      state.first_set_held = flow.first_set_held();
+      state.initial_volume                      = interface.get_target_volume();
+      state.base_level                          = base_level;
+      state.first_set_held                      = flow.first_set_held();
       const Contact::ActiveSet<dim> &active_set = flow.active_set();
       for (unsigned int k = 0; k < 2; ++k)
         {

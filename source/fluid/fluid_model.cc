@@ -285,14 +285,14 @@ namespace Spheroid
           return status;
         }
       status.converged = true;
-      status.summary =
-        "Stokes solves " + std::to_string(status.n_linear_iterations) +
-        (parameters.iterative_stokes ?
-           " (" + std::to_string(flow_report.krylov_iterations) +
-             " FGMRES iterations)" :
-           std::string()) +
-        ", pushed surface points " +
-        std::to_string(flow.measures().active_points);
+      status.summary   = "Stokes solves " +
+                       std::to_string(status.n_linear_iterations) +
+                       (parameters.iterative_stokes ?
+                          " (" + std::to_string(flow_report.krylov_iterations) +
+                            " FGMRES iterations)" :
+                          std::string()) +
+                       ", pushed surface points " +
+                       std::to_string(flow.measures().active_points);
       return status;
     }
 

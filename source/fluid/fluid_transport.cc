@@ -50,8 +50,8 @@ namespace Spheroid
                            flow.dof_handler().get_fe(),
                            vertices,
                            update_values);
-      std::vector<Tensor<1, dim>> u(vertices.size());
-      double                      courant = 0;
+      std::vector<Tensor<1, dim>>      u(vertices.size());
+      double                           courant = 0;
       for (const auto &cell :
            scalar_space.dof_handler().active_cell_iterators())
         if (cell->is_locally_owned() &&

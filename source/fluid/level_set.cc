@@ -13,8 +13,8 @@
 #include <spheroid/fluid/level_set.h>
 
 #include <cmath>
-#include <set>
 #include <limits>
+#include <set>
 
 namespace Spheroid
 {
@@ -199,7 +199,8 @@ namespace Spheroid
                   GeometryInfo<dim>::line_to_cell_vertices(l, 1);
                 const Point<dim> &x_a = cell->vertex(a);
                 const Point<dim> &x_b = cell->vertex(b);
-                if (std::abs(x_a[z]) > tolerance || std::abs(x_b[z]) > tolerance)
+                if (std::abs(x_a[z]) > tolerance ||
+                    std::abs(x_b[z]) > tolerance)
                   continue;
                 const types::global_dof_index i = cell->vertex_dof_index(a, 0);
                 const types::global_dof_index j = cell->vertex_dof_index(b, 0);
@@ -209,8 +210,9 @@ namespace Spheroid
                 const double phi_b = level_set(j);
                 if (!(phi_a * phi_b < 0))
                   continue;
-                const Point<dim> x = x_a + (x_b - x_a) * (phi_a / (phi_a - phi_b));
-                double           r2 = 0;
+                const Point<dim> x =
+                  x_a + (x_b - x_a) * (phi_a / (phi_a - phi_b));
+                double r2 = 0;
                 for (unsigned int d = 0; d < z; ++d)
                   r2 += x[d] * x[d];
                 sum += std::sqrt(r2);

@@ -33,7 +33,7 @@ namespace Spheroid
     StokesProblem<dim>::assemble_bulk(const FlowStep<dim>          &step,
                                       const TransportedFields<dim> &transported)
     {
-      TimerOutput::Scope scope(context.timer, "flow assembly");
+      TimerOutput::Scope                 scope(context.timer, "flow assembly");
       std::vector<const FlowTerm<dim> *> terms;
       for (const auto &term : bulk_terms)
         terms.push_back(term.get());
@@ -87,7 +87,8 @@ namespace Spheroid
                       update_values | update_gradients |
                         update_quadrature_points | update_normal_vectors |
                         update_JxW_values);
-                    values.reinit(typename DoFHandler<dim>::cell_iterator(cell));
+                    values.reinit(
+                      typename DoFHandler<dim>::cell_iterator(cell));
                     surface_tension.add(values,
                                         context.geometry,
                                         step,
@@ -127,11 +128,11 @@ namespace Spheroid
       if (step.plates.plates.empty())
         return;
 
-      FlowCellSystem                    cell_system(fe.n_dofs_per_cell());
-      SurfaceContactTally               tally;
-      std::vector<Tensor<1, dim>>       velocity;
-      const FEValuesExtractors::Vector  velocity_part(0);
-      const hp::QCollection<1>          surface_rule(QGauss<1>(3));
+      FlowCellSystem                   cell_system(fe.n_dofs_per_cell());
+      SurfaceContactTally              tally;
+      std::vector<Tensor<1, dim>>      velocity;
+      const FEValuesExtractors::Vector velocity_part(0);
+      const hp::QCollection<1>         surface_rule(QGauss<1>(3));
       NonMatching::DiscreteQuadratureGenerator<dim> surface_generator(
         surface_rule, scalar_space.dof_handler(), transported.level_set);
       for (const auto &cell : dofs.active_cell_iterators())

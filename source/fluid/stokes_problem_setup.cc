@@ -85,8 +85,9 @@ namespace Spheroid
       bulk_terms.push_back(std::make_unique<ViscoelasticStokesTerm<dim>>(
         law, parameters.ambient_viscosity));
       if (physics.inertia)
-        bulk_terms.push_back(std::make_unique<InertiaTerm<dim>>(
-          physics.sample_density, physics.ambient_density));
+        bulk_terms.push_back(
+          std::make_unique<InertiaTerm<dim>>(physics.sample_density,
+                                             physics.ambient_density));
       if (physics.buoyant_weight_density() != 0)
         bulk_terms.push_back(std::make_unique<SampleWeightTerm<dim>>(
           physics.buoyant_weight_density()));
@@ -190,8 +191,8 @@ namespace Spheroid
       // that fixes the translation and leaves the symmetric flow alone.
       if (context.geometry.shape().between_plates())
         return;
-      const MPI_Comm                 comm = context.mpi_communicator;
-      const FiniteElement<dim>      &velocity_fe = fe.base_element(0);
+      const MPI_Comm                       comm = context.mpi_communicator;
+      const FiniteElement<dim>            &velocity_fe = fe.base_element(0);
       std::vector<types::global_dof_index> dof_indices(fe.n_dofs_per_cell());
       for (unsigned int d = 0; d < dim; ++d)
         {
@@ -218,8 +219,7 @@ namespace Spheroid
                       continue;
                     const double r = x.norm();
                     if (r > farthest * (1 + 1e-12) ||
-                        (r > farthest * (1 - 1e-12) &&
-                         dof_indices[i] < chosen))
+                        (r > farthest * (1 - 1e-12) && dof_indices[i] < chosen))
                       {
                         farthest = std::max(farthest, r);
                         chosen   = dof_indices[i];
@@ -227,12 +227,12 @@ namespace Spheroid
                   }
               }
           const double largest = Utilities::MPI::max(farthest, comm);
-          const types::global_dof_index anchor = Utilities::MPI::min(
-            farthest >= largest * (1 - 1e-12) ? chosen :
-                                                numbers::invalid_dof_index,
-            comm);
-          AssertThrow(anchor != numbers::invalid_dof_index,
-                      ExcInternalError());
+          const types::global_dof_index anchor =
+            Utilities::MPI::min(farthest >= largest * (1 - 1e-12) ?
+                                  chosen :
+                                  numbers::invalid_dof_index,
+                                comm);
+          AssertThrow(anchor != numbers::invalid_dof_index, ExcInternalError());
           if (relevant_dofs.is_element(anchor) &&
               !constraints.is_constrained(anchor))
             constraints.add_line(anchor);

@@ -25,16 +25,16 @@ namespace Spheroid
       FlowCellSystem                                  &cell) const
     {
       const FEValuesExtractors::Vector velocity(0);
-      const bool         axisymmetric = geometry.is_axisymmetric();
-      const unsigned int n_dofs       = cell.rhs.size();
+      const bool                  axisymmetric = geometry.is_axisymmetric();
+      const unsigned int          n_dofs       = cell.rhs.size();
       std::vector<Tensor<2, dim>> surface_gradient(n_dofs);
       std::vector<double>         hoop(n_dofs);
       for (const unsigned int q : values.quadrature_point_indices())
         {
-          const Point<dim>     &x   = values.quadrature_point(q);
-          const Tensor<1, dim> &n   = values.normal_vector(q);
-          const double          JxW = values.JxW(q) * geometry.measure_weight(x);
-          const Tensor<2, dim>  P =
+          const Point<dim>     &x  = values.quadrature_point(q);
+          const Tensor<1, dim> &n  = values.normal_vector(q);
+          const double         JxW = values.JxW(q) * geometry.measure_weight(x);
+          const Tensor<2, dim> P =
             Tensor<2, dim>(unit_symmetric_tensor<dim>()) - outer_product(n, n);
           for (unsigned int i = 0; i < n_dofs; ++i)
             {
@@ -110,7 +110,8 @@ namespace Spheroid
               const Tensor<1, dim> pull = response.traction + K * velocity[q];
               for (unsigned int i = 0; i < n_dofs; ++i)
                 {
-                  const Tensor<1, dim> phi_i = values[velocity_part].value(i, q);
+                  const Tensor<1, dim> phi_i =
+                    values[velocity_part].value(i, q);
                   cell.rhs(i) += pull * phi_i * JxW;
                   for (unsigned int j = 0; j < n_dofs; ++j)
                     cell.matrix(i, j) +=

@@ -33,8 +33,8 @@ using namespace dealii;
 
 namespace
 {
-  const double a0    = 100e-6;
-  const double eta   = 10;
+  const double a0              = 100e-6;
+  const double eta             = 10;
   const double surface_tension = 1e-3;
 
   std::string
@@ -93,8 +93,10 @@ main(int argc, char **argv)
   deallog.attach(logfile);
   deallog.depth_console(0);
 
-  const Spheroid::Verification::HopperCoalescence exact(a0, eta, surface_tension);
-  const double                                    R_f = exact.equivalent_radius();
+  const Spheroid::Verification::HopperCoalescence exact(a0,
+                                                        eta,
+                                                        surface_tension);
+  const double R_f   = exact.equivalent_radius();
   const double start = exact.time(
     Spheroid::Geometry::HopperShape::with_neck_half_width(0.1 * a0, R_f)
       .parameter());
@@ -109,8 +111,9 @@ main(int argc, char **argv)
     {
       const Spheroid::Geometry::HopperShape shape =
         exact.shape(start + times[i]);
-      worst_length = std::max(worst_length,
-                              std::abs(length[i] / (2 * shape.half_length()) - 1));
+      worst_length =
+        std::max(worst_length,
+                 std::abs(length[i] / (2 * shape.half_length()) - 1));
       if (shape.neck_half_width() > 1.2 * a0)
         worst_late_neck =
           std::max(worst_late_neck,
@@ -134,8 +137,8 @@ main(int argc, char **argv)
                        1e-9);
   Testing::check_below("max |area change|",
                        Testing::max_difference(run.column("volume_change"),
-                                               std::vector<double>(
-                                                 times.size(), 0.),
+                                               std::vector<double>(times.size(),
+                                                                   0.),
                                                1.),
                        1e-8);
 
@@ -145,11 +148,10 @@ main(int argc, char **argv)
     Testing::run_scene(scene("axisymmetric", "axisymmetric", 0.4 * a0, 0.01));
   const Spheroid::Geometry::HopperShape start_shape =
     Spheroid::Geometry::HopperShape::with_neck_half_width(0.4 * a0, R_f);
-  Testing::check_below("|neck - 0.4 a0| / cell, t = 0",
-                       std::abs(axisymmetric.column("neck_radius")[0] -
-                                0.4 * a0) /
-                         cell,
-                       1);
+  Testing::check_below(
+    "|neck - 0.4 a0| / cell, t = 0",
+    std::abs(axisymmetric.column("neck_radius")[0] - 0.4 * a0) / cell,
+    1);
   Testing::check_below("|length - Hopper's| / cell, t = 0",
                        std::abs(axisymmetric.column("length")[0] -
                                 2 * start_shape.half_length()) /

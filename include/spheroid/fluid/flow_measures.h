@@ -60,11 +60,11 @@ namespace Spheroid
     private:
       /// The Cauchy stress in 3D at a point (planar flow: tau_33 = 0).
       dealii::SymmetricTensor<2, 3>
-      stress(const dealii::Tensor<2, dim>        &velocity_gradient,
-             const double                         hoop_rate,
-             const double                         pressure,
-             const double                         level_set,
-             const ElasticTensors<3>             &tensors) const;
+      stress(const dealii::Tensor<2, dim> &velocity_gradient,
+             const double                  hoop_rate,
+             const double                  pressure,
+             const double                  level_set,
+             const ElasticTensors<3>      &tensors) const;
 
       const dealii::Mapping<dim>          &mapping;
       const StokesProblem<dim>            &flow;

@@ -10,8 +10,8 @@
 
 #include <spheroid/contact/plate_contact.h>
 #include <spheroid/fluid/field_tools.h>
-#include <spheroid/fluid/fluid_law.h>
 #include <spheroid/fluid/flow_vector.h>
+#include <spheroid/fluid/fluid_law.h>
 #include <spheroid/fluid/transported_fields.h>
 #include <spheroid/geometry/sample_geometry.h>
 
@@ -47,22 +47,22 @@ namespace Spheroid
     class FlowScratch
     {
     public:
-      FlowScratch(const dealii::Mapping<dim>       &mapping,
-                  const dealii::FESystem<dim>      &flow_fe,
-                  const dealii::FiniteElement<dim> &scalar_fe,
-                  const dealii::Quadrature<dim>    &quadrature,
+      FlowScratch(const dealii::Mapping<dim>          &mapping,
+                  const dealii::FESystem<dim>         &flow_fe,
+                  const dealii::FiniteElement<dim>    &scalar_fe,
+                  const dealii::Quadrature<dim>       &quadrature,
                   const Geometry::SampleGeometry<dim> &geometry,
                   const bool                           with_old_velocity);
 
       /// Evaluates the fields on a cell of the flow's and the scalars'
       /// DoFHandlers (the same mesh cell).
       void
-      reinit(const typename dealii::DoFHandler<dim>::active_cell_iterator
-                                                 &flow_cell,
-             const typename dealii::DoFHandler<dim>::active_cell_iterator
-                                                 &scalar_cell,
-             const TransportedFields<dim>        &transported,
-             const FlowVector                    &old_flow);
+      reinit(
+        const typename dealii::DoFHandler<dim>::active_cell_iterator &flow_cell,
+        const typename dealii::DoFHandler<dim>::active_cell_iterator
+                                     &scalar_cell,
+        const TransportedFields<dim> &transported,
+        const FlowVector             &old_flow);
 
       /// Makes quadrature point @p q the current one; @p eps is the
       /// indicator's half-width.

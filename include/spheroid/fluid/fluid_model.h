@@ -170,7 +170,7 @@ namespace Spheroid
       ScalarFields new_fields;  ///< at t_n+1 while a step is solved
       ScalarFields transported; ///< step 1's result, ghosted
 
-      Contact::PlatePair plates;      ///< at the step's end
+      Contact::PlatePair plates; ///< at the step's end
       double             step_length = 0;
       double             minimal_cell_size;
       /// Level of the uniform mesh that Interface refinement starts from.

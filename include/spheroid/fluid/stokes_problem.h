@@ -90,7 +90,8 @@ namespace Spheroid
       /// @p transported (of t_n), the plates' active set iterated to a
       /// fixed point.
       FlowSolveReport
-      solve(const FlowStep<dim> &step, const TransportedFields<dim> &transported);
+      solve(const FlowStep<dim>          &step,
+            const TransportedFields<dim> &transported);
 
       /// The step is accepted: its flow becomes the old one.
       void

@@ -112,8 +112,8 @@ namespace Spheroid
       apply_schur_inverse(Vector &z, const Vector &r) const;
       /// z = L^-1 r, approximately: one multigrid cycle.
       void
-      apply_pressure_laplacian_inverse(Vector &z, const Vector &r) const;
-      double       tolerance;
+             apply_pressure_laplacian_inverse(Vector &z, const Vector &r) const;
+      double tolerance;
       unsigned int max_iterations;
 
       /// The locally owned DoFs of each block.
@@ -123,8 +123,8 @@ namespace Spheroid
       bool                           patterns_made = false;
 
       const FlowMatrix *system = nullptr;
-      Matrix        velocity_block, gradient_block, divergence_block;
-      Matrix        pressure_laplacian;
+      Matrix            velocity_block, gradient_block, divergence_block;
+      Matrix            pressure_laplacian;
       /// The velocity block without the couplings between velocity
       /// components: what the multigrid cycle works on.
       Matrix velocity_multigrid_block;
@@ -137,7 +137,7 @@ namespace Spheroid
       dealii::TrilinosWrappers::PreconditionAMG velocity_multigrid;
       dealii::TrilinosWrappers::PreconditionAMG pressure_multigrid;
 
-      mutable Vector     velocity_tmp, velocity_tmp2, pressure_tmp, pressure_tmp2;
+      mutable Vector velocity_tmp, velocity_tmp2, pressure_tmp, pressure_tmp2;
       mutable FlowVector full_tmp;
     };
   } // namespace Fluid
