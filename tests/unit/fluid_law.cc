@@ -37,37 +37,18 @@
 #include <string>
 
 #include "check_tools.h"
+#include "fluid_law_cases.h"
 
 using namespace dealii;
 using UnitTest::check;
+using UnitTest::extension;
+using UnitTest::paper_material;
 using UnitTest::rounded;
 using namespace Spheroid;
 using namespace Spheroid::Fluid;
 
 namespace
 {
-  MaterialParameters
-  paper_material(const double alpha = 0.2, const double relaxation_time = 10)
-  {
-    MaterialParameters material;
-    material.youngs_modulus  = 9e3;
-    material.poissons_ratio  = 0.5;
-    material.alpha           = alpha;
-    material.beta            = 0.2;
-    material.relaxation_time = relaxation_time;
-    return material;
-  }
-
-  template <int dim>
-  Tensor<2, dim>
-  extension(const double rate)
-  {
-    Tensor<2, dim> L;
-    L[0][0] = rate;
-    for (unsigned int d = 1; d < dim; ++d)
-      L[d][d] = -rate / (dim - 1);
-    return L;
-  }
 
   template <int dim>
   Tensor<2, dim>

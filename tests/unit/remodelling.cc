@@ -40,9 +40,11 @@
 #include <string>
 
 #include "check_tools.h"
+#include "fluid_law_cases.h"
 
 using namespace dealii;
 using UnitTest::check;
+using UnitTest::extension;
 using UnitTest::rounded;
 using namespace Spheroid;
 using namespace Spheroid::Fluid;
@@ -52,25 +54,7 @@ namespace
   MaterialParameters
   material(const double remodelling_time)
   {
-    MaterialParameters m;
-    m.youngs_modulus   = 9e3;
-    m.poissons_ratio   = 0.5;
-    m.alpha            = 0.2;
-    m.beta             = 0.2;
-    m.relaxation_time  = 10;
-    m.remodelling_time = remodelling_time;
-    return m;
-  }
-
-  template <int dim>
-  Tensor<2, dim>
-  extension(const double rate)
-  {
-    Tensor<2, dim> L;
-    L[0][0] = rate;
-    for (unsigned int d = 1; d < dim; ++d)
-      L[d][d] = -rate / (dim - 1);
-    return L;
+    return UnitTest::paper_material(0.2, 10, remodelling_time);
   }
 
   /// A deformed, partly relaxed state.
