@@ -5,6 +5,8 @@
 
 #include <spheroid/fluid/flow_terms.h>
 
+#include <array>
+
 namespace Spheroid
 {
   namespace Fluid
@@ -119,10 +121,14 @@ namespace Spheroid
       const SymmetricTensor<2, dim> tau_start =
         leading_block<dim>(predictor.stress_at_start);
 
-      const unsigned int          n_nodes = s.N.size();
-      const auto                 &dofs    = s.node_dofs;
-      FullMatrix<double>         &A       = cell.matrix;
-      std::vector<Tensor<1, dim>> Qg(n_nodes);
+      const unsigned int  n_nodes = s.N.size();
+      const auto         &dofs    = s.node_dofs;
+      FullMatrix<double> &A       = cell.matrix;
+      // Q gJ of every node, on the stack: this runs at every quadrature
+      // point (Q2 has 3^dim nodes).
+      constexpr unsigned int                max_nodes = dim == 2 ? 9 : 27;
+      std::array<Tensor<1, dim>, max_nodes> Qg;
+      AssertIndexRange(n_nodes, max_nodes + 1);
       for (unsigned int I = 0; I < n_nodes; ++I)
         Qg[I] = Q * s.g[I];
 
