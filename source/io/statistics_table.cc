@@ -11,6 +11,7 @@
 #include <fstream>
 #include <iomanip>
 #include <limits>
+#include <sstream>
 
 namespace Spheroid
 {
@@ -61,6 +62,11 @@ namespace Spheroid
             columns.begin()] = value;
       rows.push_back(row);
       current_row.clear();
+      // A new column changes the width of every earlier row.
+      if (columns.size() != n_known_columns)
+        format_rows();
+      else
+        formatted_rows += formatted_row(rows.back());
       write();
     }
 
@@ -73,6 +79,7 @@ namespace Spheroid
       columns = names;
       rows    = values;
       current_row.clear();
+      format_rows();
       write_documentation();
       write();
     }
@@ -111,6 +118,35 @@ namespace Spheroid
 
 
 
+    std::string
+    StatisticsTable::formatted_row(const std::vector<double> &row) const
+    {
+      std::ostringstream out;
+      out << std::setprecision(12);
+      for (unsigned int c = 0; c < columns.size(); ++c)
+        {
+          if (c)
+            out << ',';
+          // A column that only later rows have stays empty before.
+          if (c < row.size() && !std::isnan(row[c]))
+            out << row[c];
+        }
+      out << '\n';
+      return out.str();
+    }
+
+
+
+    void
+    StatisticsTable::format_rows()
+    {
+      formatted_rows.clear();
+      for (const auto &row : rows)
+        formatted_rows += formatted_row(row);
+    }
+
+
+
     void
     StatisticsTable::write() const
     {
@@ -124,19 +160,7 @@ namespace Spheroid
                                        temporary + "."));
         for (unsigned int c = 0; c < columns.size(); ++c)
           out << (c ? "," : "") << columns[c];
-        out << '\n' << std::setprecision(12);
-        for (const auto &row : rows)
-          {
-            for (unsigned int c = 0; c < row.size(); ++c)
-              {
-                if (c)
-                  out << ',';
-                // A column that only later rows have stays empty before.
-                if (!std::isnan(row[c]))
-                  out << row[c];
-              }
-            out << '\n';
-          }
+        out << '\n' << formatted_rows;
       }
       AssertThrow(std::rename(temporary.c_str(), filename.c_str()) == 0,
                   dealii::ExcMessage("Cannot write the statistics file " +

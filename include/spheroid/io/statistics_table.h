@@ -63,6 +63,12 @@ namespace Spheroid
     private:
       void
       write() const;
+      /// @p row as a line of the file, in the current columns.
+      std::string
+      formatted_row(const std::vector<double> &row) const;
+      /// Formats all rows again (the columns or the rows were replaced).
+      void
+      format_rows();
       /// Writes the documentation of the columns beside the file, with the
       /// extension .md (statistics.md).
       void
@@ -73,6 +79,9 @@ namespace Spheroid
       std::vector<std::string>                    columns;
       std::vector<std::pair<std::string, double>> current_row;
       std::vector<std::vector<double>>            rows;
+      /// The rows as written, each formatted once: rewriting the whole file
+      /// after every step must not format every earlier row again.
+      std::string formatted_rows;
     };
 
     /// The columns of a statistics.csv file read back, for tests and reports.
