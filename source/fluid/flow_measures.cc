@@ -3,11 +3,14 @@
 #include <deal.II/base/quadrature_lib.h>
 #include <deal.II/base/utilities.h>
 #include <deal.II/fe/fe_values.h>
+#include <deal.II/hp/q_collection.h>
+#include <deal.II/non_matching/quadrature_generator.h>
 
 #include <spheroid/core/embedded_tensors.h>
 #include <spheroid/core/von_mises.h>
 #include <spheroid/fluid/field_tools.h>
 #include <spheroid/fluid/flow_measures.h>
+#include <spheroid/fluid/level_set.h>
 
 #include <cmath>
 
@@ -42,6 +45,26 @@ namespace Spheroid
 
 
     template <int dim>
+    void
+    FlowMeasurement<dim>::pressure_values(const FEValuesBase<dim>   &values,
+                                          const std::vector<double> &level_set,
+                                          std::vector<double> &pressures) const
+    {
+      values[FEValuesExtractors::Scalar(dim)].get_function_values(
+        flow.solution(), pressures);
+      if (!flow.has_pressure_jump())
+        return;
+      std::vector<double> jump(pressures.size());
+      values[FEValuesExtractors::Scalar(dim + 1)].get_function_values(
+        flow.solution(), jump);
+      for (unsigned int q = 0; q < pressures.size(); ++q)
+        if (level_set[q] > 0)
+          pressures[q] += jump[q];
+    }
+
+
+
+    template <int dim>
     SymmetricTensor<2, 3>
     FlowMeasurement<dim>::stress(const Tensor<2, dim>    &velocity_gradient,
                                  const double             hoop_rate,
@@ -64,7 +87,6 @@ namespace Spheroid
     FlowMeasurement<dim>::cell_von_mises_stress() const
     {
       const FEValuesExtractors::Vector velocity(0);
-      const FEValuesExtractors::Scalar pressure(dim);
       const QGauss<dim>                quadrature(3);
       FEValues<dim>                    flow_values(mapping,
                                 flow.dof_handler().get_fe(),
@@ -94,7 +116,7 @@ namespace Spheroid
             scalars.evaluate(scalar_values, fields);
             flow_values[velocity].get_function_gradients(solution, gradients);
             flow_values[velocity].get_function_values(solution, velocities);
-            flow_values[pressure].get_function_values(solution, pressures);
+            pressure_values(flow_values, scalars.level_set, pressures);
             double integral = 0, measure = 0;
             for (unsigned int q = 0; q < n_q; ++q)
               {
@@ -192,28 +214,64 @@ namespace Spheroid
       // cut cells).  This integrates -sigma_zz over the whole section,
       // sample and ambient medium, with sigma = -p I + tau at the end of
       // the step: an independent check of the plate's reaction.
-      const FEValuesExtractors::Vector velocity(0);
-      const FEValuesExtractors::Scalar pressure(dim);
-      const QGauss<dim - 1>            section_quadrature(3);
-      FEFaceValues<dim>                flow_values(mapping,
-                                    flow.dof_handler().get_fe(),
-                                    section_quadrature,
-                                    update_values | update_gradients |
-                                      update_quadrature_points |
-                                      update_JxW_values);
-      FEFaceValues<dim>                scalar_values(mapping,
-                                      scalar_space.fe(),
-                                      section_quadrature,
-                                      update_values);
-      const unsigned int               n_q = section_quadrature.size();
-      std::vector<double>              pressures(n_q);
-      std::vector<Tensor<2, dim>>      gradients(n_q);
-      std::vector<Tensor<1, dim>>      velocities(n_q);
-      const bool                axisymmetric = geometry.is_axisymmetric();
-      ScalarValuesAtPoints<dim> scalars(n_q, axisymmetric);
-      const FlowVector         &solution  = flow.solution();
-      const double              tolerance = 1e-6 * cell_size;
-      const unsigned int        z         = dim - 1;
+      // With the sharp indicator (eps = 0) a cut face is integrated over
+      // its two parts, each with a Gauss rule of its own, as the Stokes
+      // problem integrates the cut cells.
+      const FEValuesExtractors::Vector                  velocity(0);
+      const QGauss<dim - 1>                             section_quadrature(3);
+      const hp::QCollection<1>                          part_rule(QGauss<1>(3));
+      NonMatching::DiscreteFaceQuadratureGenerator<dim> face_generator(
+        part_rule, scalar_space.dof_handler(), fields.level_set);
+      const bool                  sharp        = (eps == 0);
+      const bool                  axisymmetric = geometry.is_axisymmetric();
+      const FlowVector           &solution     = flow.solution();
+      const double                tolerance    = 1e-6 * cell_size;
+      const unsigned int          z            = dim - 1;
+      std::vector<double>         pressures;
+      std::vector<Tensor<2, dim>> gradients;
+      std::vector<Tensor<1, dim>> velocities;
+      ScalarValuesAtPoints<dim>   scalars(0, axisymmetric);
+
+      // -int sigma_zz over face f of cell with the rule on that face.
+      const auto face_force = [&](const auto                &cell,
+                                  const unsigned int         f,
+                                  const Quadrature<dim - 1> &rule) {
+        FEFaceValues<dim>  flow_values(mapping,
+                                      flow.dof_handler().get_fe(),
+                                      rule,
+                                      update_values | update_gradients |
+                                        update_quadrature_points |
+                                        update_JxW_values);
+        FEFaceValues<dim>  scalar_values(mapping,
+                                        scalar_space.fe(),
+                                        rule,
+                                        update_values);
+        const unsigned int n_q = rule.size();
+        pressures.resize(n_q);
+        gradients.resize(n_q);
+        velocities.resize(n_q);
+        flow_values.reinit(cell, f);
+        scalar_values.reinit(same_cell<dim>(cell, scalar_space.dof_handler()),
+                             f);
+        scalars.evaluate(scalar_values, fields);
+        flow_values[velocity].get_function_gradients(solution, gradients);
+        flow_values[velocity].get_function_values(solution, velocities);
+        pressure_values(flow_values, scalars.level_set, pressures);
+        double result = 0;
+        for (unsigned int q = 0; q < n_q; ++q)
+          {
+            const Point<dim> &x = flow_values.quadrature_point(q);
+            const double      hoop_rate =
+              axisymmetric ? velocities[q][0] / x[0] : 0.;
+            result -= stress(gradients[q],
+                             hoop_rate,
+                             pressures[q],
+                             scalars.level_set[q],
+                             scalars.tensors(q))[z][z] *
+                      flow_values.JxW(q) * geometry.measure_weight(x);
+          }
+        return result;
+      };
 
       double force = 0;
       for (const auto &cell : flow.dof_handler().active_cell_iterators())
@@ -225,26 +283,19 @@ namespace Spheroid
               if (std::abs(face->center()[z]) > tolerance ||
                   std::abs(face->vertex(0)[z] - face->center()[z]) > tolerance)
                 continue;
-              flow_values.reinit(cell, f);
-              scalar_values.reinit(same_cell<dim>(cell,
-                                                  scalar_space.dof_handler()),
-                                   f);
-              scalars.evaluate(scalar_values, fields);
-              flow_values[velocity].get_function_gradients(solution, gradients);
-              flow_values[velocity].get_function_values(solution, velocities);
-              flow_values[pressure].get_function_values(solution, pressures);
-              for (unsigned int q = 0; q < n_q; ++q)
+              if (!(sharp && LevelSet<dim>::cuts(
+                               same_cell<dim>(cell, scalar_space.dof_handler()),
+                               fields.level_set)))
                 {
-                  const Point<dim> &x = flow_values.quadrature_point(q);
-                  const double      hoop_rate =
-                    axisymmetric ? velocities[q][0] / x[0] : 0.;
-                  force -= stress(gradients[q],
-                                  hoop_rate,
-                                  pressures[q],
-                                  scalars.level_set[q],
-                                  scalars.tensors(q))[z][z] *
-                           flow_values.JxW(q) * geometry.measure_weight(x);
+                  force += face_force(cell, f, section_quadrature);
+                  continue;
                 }
+              face_generator.generate(cell, f);
+              for (const Quadrature<dim - 1> *part :
+                   {&face_generator.get_inside_quadrature(),
+                    &face_generator.get_outside_quadrature()})
+                if (part->size() > 0)
+                  force += face_force(cell, f, *part);
             }
       return geometry.force_factor() * Utilities::MPI::sum(force, comm);
     }

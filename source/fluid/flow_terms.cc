@@ -13,6 +13,13 @@ namespace Spheroid
   {
     using namespace dealii;
 
+    namespace
+    {
+      const UpdateFlags flow_flags = update_values | update_gradients |
+                                     update_quadrature_points |
+                                     update_JxW_values;
+    }
+
     template <int dim>
     FlowScratch<dim>::FlowScratch(const Mapping<dim>       &mapping,
                                   const FESystem<dim>      &flow_fe,
@@ -22,15 +29,14 @@ namespace Spheroid
                                   const bool with_old_velocity)
       : geometry(geometry)
       , axisymmetric(geometry.is_axisymmetric())
-      , flow_values(mapping,
-                    flow_fe,
-                    quadrature,
-                    update_values | update_gradients |
-                      update_quadrature_points | update_JxW_values)
-      , scalar_values(mapping, scalar_fe, quadrature, update_values)
       , scalars(quadrature.size(), axisymmetric)
-      , old_velocity(with_old_velocity ? quadrature.size() : 0)
-      , quadrature_size(quadrature.size())
+      , mapping(mapping)
+      , flow_fe(flow_fe)
+      , scalar_fe(scalar_fe)
+      , cell_flow_values(mapping, flow_fe, quadrature, flow_flags)
+      , cell_scalar_values(mapping, scalar_fe, quadrature, update_values)
+      , flow_values(&cell_flow_values)
+      , scalar_values(&cell_scalar_values)
       , with_old_velocity(with_old_velocity)
     {
       const unsigned int n_nodes = flow_fe.base_element(0).n_dofs_per_cell();
@@ -41,7 +47,10 @@ namespace Spheroid
           if (component < dim)
             node_dofs[index][component] = i;
           else
-            pressure_dofs.push_back(i);
+            {
+              pressure_dofs.push_back(i);
+              is_jump_dof.push_back(component > dim);
+            }
         }
       N.resize(n_nodes);
       g.resize(n_nodes);
@@ -57,14 +66,62 @@ namespace Spheroid
       const typename DoFHandler<dim>::active_cell_iterator &flow_cell,
       const typename DoFHandler<dim>::active_cell_iterator &scalar_cell,
       const TransportedFields<dim>                         &transported,
-      const FlowVector                                     &old_flow)
+      const FlowVector                                     &old_flow,
+      const double                                          indicator)
     {
-      flow_values.reinit(flow_cell);
-      scalar_values.reinit(scalar_cell);
-      scalars.evaluate(scalar_values, transported);
+      flow_values   = &cell_flow_values;
+      scalar_values = &cell_scalar_values;
+      flow_values->reinit(flow_cell);
+      scalar_values->reinit(scalar_cell);
+      fixed_indicator = indicator;
+      jump_factor     = 0;
+      evaluate_fields(transported, old_flow);
+    }
+
+
+
+    template <int dim>
+    void
+    FlowScratch<dim>::reinit(
+      const typename DoFHandler<dim>::active_cell_iterator &flow_cell,
+      const typename DoFHandler<dim>::active_cell_iterator &scalar_cell,
+      const TransportedFields<dim>                         &transported,
+      const FlowVector                                     &old_flow,
+      const Quadrature<dim>                                &part,
+      const double                                          indicator,
+      const bool                                            jump_active)
+    {
+      // The parts' points differ from cell to cell, so their shape values
+      // are computed anew (only cut cells come here).
+      part_flow_values =
+        std::make_unique<FEValues<dim>>(mapping, flow_fe, part, flow_flags);
+      part_scalar_values = std::make_unique<FEValues<dim>>(mapping,
+                                                           scalar_fe,
+                                                           part,
+                                                           update_values);
+      flow_values        = part_flow_values.get();
+      scalar_values      = part_scalar_values.get();
+      flow_values->reinit(flow_cell);
+      scalar_values->reinit(scalar_cell);
+      fixed_indicator = indicator;
+      jump_factor     = jump_active ? 1 - indicator : 0;
+      evaluate_fields(transported, old_flow);
+    }
+
+
+
+    template <int dim>
+    void
+    FlowScratch<dim>::evaluate_fields(const TransportedFields<dim> &transported,
+                                      const FlowVector             &old_flow)
+    {
+      scalars.evaluate(*scalar_values, transported);
       if (with_old_velocity)
-        flow_values[FEValuesExtractors::Vector(0)].get_function_values(
-          old_flow, old_velocity);
+        {
+          old_velocity.resize(n_points());
+          (*flow_values)[FEValuesExtractors::Vector(0)].get_function_values(
+            old_flow, old_velocity);
+        }
     }
 
 
@@ -74,17 +131,31 @@ namespace Spheroid
     FlowScratch<dim>::select_point(const unsigned int point, const double eps)
     {
       q   = point;
-      x   = flow_values.quadrature_point(q);
-      JxW = flow_values.JxW(q) * geometry.measure_weight(x);
-      H   = smoothed_heaviside(-scalars.level_set[q], eps);
+      x   = flow_values->quadrature_point(q);
+      JxW = flow_values->JxW(q) * geometry.measure_weight(x);
+      H   = fixed_indicator >= 0 ? fixed_indicator :
+                                   smoothed_heaviside(-scalars.level_set[q], eps);
       for (unsigned int I = 0; I < N.size(); ++I)
         {
-          N[I]    = flow_values.shape_value(node_dofs[I][0], q);
-          g[I]    = flow_values.shape_grad(node_dofs[I][0], q);
+          N[I]    = flow_values->shape_value(node_dofs[I][0], q);
+          g[I]    = flow_values->shape_grad(node_dofs[I][0], q);
           hoop[I] = axisymmetric ? N[I] / x[0] : 0.;
         }
       for (unsigned int k = 0; k < pressure_dofs.size(); ++k)
-        psi[k] = flow_values.shape_value(pressure_dofs[k], q);
+        psi[k] = flow_values->shape_value(pressure_dofs[k], q) *
+                 (is_jump_dof[k] ? jump_factor : 1.);
+    }
+
+
+
+    template <int dim>
+    void
+    FlowScratch<dim>::pin_pressure_jump(FlowCellSystem &cell,
+                                        const double    scale) const
+    {
+      for (unsigned int k = 0; k < pressure_dofs.size(); ++k)
+        if (is_jump_dof[k])
+          cell.matrix(pressure_dofs[k], pressure_dofs[k]) += scale;
     }
 
 

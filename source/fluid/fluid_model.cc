@@ -68,6 +68,16 @@ namespace Spheroid
                   ExcMessage("Fluid solver/Stokes solver = iterative needs "
                              "Fluid solver/Pressure element = discontinuous "
                              "linear."));
+      AssertThrow(!parameters.cut_cell_integration ||
+                    parameters.discontinuous_pressure,
+                  ExcMessage("Fluid solver/Interface integration = cut cells "
+                             "needs Fluid solver/Pressure element = "
+                             "discontinuous linear."));
+      AssertThrow(!parameters.iterative_stokes ||
+                    !parameters.cut_cell_integration,
+                  ExcMessage("Fluid solver/Stokes solver = iterative needs "
+                             "Fluid solver/Interface integration = "
+                             "smoothed."));
       // With creeping flow and only open (traction-free) box faces left, the
       // whole box's content could move; inertia gives the flow a frame.
       AssertThrow(!context.physics.has_net_weight() ||
@@ -265,6 +275,7 @@ namespace Spheroid
                                 flow.dof_handler(),
                                 flow.solution(),
                                 smoothing_width(),
+                                parameters.cut_cell_integration,
                                 context.geometry.is_axisymmetric(),
                                 context.timer);
       interface.keep_out_of_plates(new_fields.level_set, plates);
@@ -390,11 +401,14 @@ namespace Spheroid
       DataOut<dim>             data_out;
       std::vector<std::string> flow_names(dim, "velocity");
       flow_names.emplace_back("pressure");
+      // The cut cells' ambient side minus sample side.
+      if (flow.has_pressure_jump())
+        flow_names.emplace_back("pressure_jump");
       std::vector<DataComponentInterpretation::DataComponentInterpretation>
         interpretation(
           dim, DataComponentInterpretation::component_is_part_of_vector);
-      interpretation.push_back(
-        DataComponentInterpretation::component_is_scalar);
+      interpretation.resize(flow_names.size(),
+                            DataComponentInterpretation::component_is_scalar);
       data_out.add_data_vector(flow.dof_handler(),
                                flow.solution(),
                                flow_names,
@@ -470,7 +484,10 @@ namespace Spheroid
                                   law,
                                   context.geometry,
                                   parameters.ambient_viscosity,
-                                  smoothing_width(),
+                                  // Width 0: the sharp indicator.
+                                  parameters.cut_cell_integration ?
+                                    0. :
+                                    smoothing_width(),
                                   context.mpi_communicator);
     }
 

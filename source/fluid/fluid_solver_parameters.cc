@@ -33,6 +33,17 @@ namespace Spheroid
                         Patterns::Double(0.5, 10),
                         "Half-width of the smoothed sample and plate "
                         "indicators, in cells.");
+      prm.declare_entry("Interface integration",
+                        "smoothed",
+                        Patterns::Selection("smoothed|cut cells"),
+                        "How the sample and the ambient medium meet at the "
+                        "surface: `smoothed' blends their stresses through "
+                        "the smoothed indicator of Interface thickness; `cut "
+                        "cells' integrates each side of a cell the surface "
+                        "cuts over its own part and gives the ambient side "
+                        "a pressure of its own, so that stress and pressure "
+                        "jump at the surface (Q2-P1disc and the direct "
+                        "solver only).");
       prm.declare_entry("Maximum contact iterations",
                         "20",
                         Patterns::Integer(1, 100),
@@ -134,9 +145,10 @@ namespace Spheroid
     FluidSolverParameters::parse_parameters(ParameterHandler &prm)
     {
       prm.enter_subsection("Fluid solver");
-      ambient_viscosity      = prm.get_double("Ambient viscosity");
-      ambient_plate_penalty  = prm.get_double("Ambient plate penalty");
-      interface_thickness    = prm.get_double("Interface thickness");
+      ambient_viscosity     = prm.get_double("Ambient viscosity");
+      ambient_plate_penalty = prm.get_double("Ambient plate penalty");
+      interface_thickness   = prm.get_double("Interface thickness");
+      cut_cell_integration  = (prm.get("Interface integration") == "cut cells");
       max_contact_iterations = prm.get_integer("Maximum contact iterations");
       max_interface_courant =
         prm.get_double("Maximum interface Courant number");

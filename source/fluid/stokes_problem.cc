@@ -28,6 +28,13 @@ namespace Spheroid
   {
     using namespace dealii;
 
+    namespace
+    {
+      /// The smallest part of a cut cell (of the reference cell's measure),
+      /// on either side, for a pressure jump in that cell.
+      constexpr double minimal_jump_fraction = 1e-2;
+    } // namespace
+
     template <int dim>
     void
     StokesProblem<dim>::assemble_bulk(const FlowStep<dim>          &step,
@@ -48,12 +55,22 @@ namespace Spheroid
                                context.geometry,
                                context.physics.inertia);
       FlowCellSystem   cell_system(fe.n_dofs_per_cell());
-      // Quadrature on the zero level set of the transported phi in the
-      // cells it cuts (the generator keeps references: the collection must
-      // outlive it).
-      const hp::QCollection<1>                      surface_rule(QGauss<1>(3));
-      NonMatching::DiscreteQuadratureGenerator<dim> surface_generator(
-        surface_rule, scalar_space.dof_handler(), transported.level_set);
+      // The cut cells' quadratures on the two sides of the zero level set
+      // of the transported phi and on it (the generator keeps references:
+      // the collection must outlive it).
+      const hp::QCollection<1>                      part_rule(QGauss<1>(3));
+      NonMatching::DiscreteQuadratureGenerator<dim> cut_generator(
+        part_rule, scalar_space.dof_handler(), transported.level_set);
+      const bool cut_cells = parameters.cut_cell_integration;
+
+      const auto add_terms = [&]() {
+        for (unsigned int q = 0; q < scratch.n_points(); ++q)
+          {
+            scratch.select_point(q, step.smoothing_width);
+            for (const FlowTerm<dim> *term : terms)
+              term->add(scratch, step, cell_system);
+          }
+      };
 
       bulk_matrix = 0;
       bulk_rhs    = 0;
@@ -62,22 +79,71 @@ namespace Spheroid
           {
             const auto scalar_cell =
               same_cell<dim>(cell, scalar_space.dof_handler());
-            scratch.reinit(cell, scalar_cell, transported, old);
+            const bool inside =
+              LevelSet<dim>::inside(scalar_cell, transported.level_set);
+            const bool cut =
+              !inside &&
+              vertex_range<dim>(scalar_cell, transported.level_set).first < 0;
+            if (cut && (cut_cells || with_surface_tension))
+              cut_generator.generate(cell);
             cell_system.clear();
-            for (unsigned int q = 0; q < scratch.n_points(); ++q)
+            bool jump_active = false;
+            if (cut && cut_cells)
               {
-                scratch.select_point(q, step.smoothing_width);
-                for (const FlowTerm<dim> *term : terms)
-                  term->add(scratch, step, cell_system);
+                // Each side over its own part: the sample's stress stops at
+                // the surface instead of fading across a band of cells, and
+                // the ambient side has a pressure of its own (the P1disc
+                // pressure plus the jump), so that the surface's normal
+                // stress can jump.  Where one side is a sliver, the two
+                // pressures would be nearly indistinguishable on it: there
+                // the sides share one.
+                const Quadrature<dim> &outside =
+                  cut_generator.get_outside_quadrature();
+                double outside_fraction = 0;
+                for (const double w : outside.get_weights())
+                  outside_fraction += w;
+                jump_active =
+                  has_pressure_jump() &&
+                  std::min(outside_fraction, 1 - outside_fraction) >=
+                    minimal_jump_fraction;
+                scratch.reinit(cell,
+                               scalar_cell,
+                               transported,
+                               old,
+                               cut_generator.get_inside_quadrature(),
+                               1.,
+                               jump_active);
+                add_terms();
+                scratch.reinit(cell,
+                               scalar_cell,
+                               transported,
+                               old,
+                               outside,
+                               0.,
+                               jump_active);
+                add_terms();
               }
-            if (with_surface_tension &&
-                LevelSet<dim>::cuts(scalar_cell, transported.level_set))
+            else if (cut_cells)
+              {
+                scratch.reinit(
+                  cell, scalar_cell, transported, old, inside ? 1. : 0.);
+                add_terms();
+              }
+            else
+              {
+                scratch.reinit(cell, scalar_cell, transported, old);
+                add_terms();
+              }
+            if (has_pressure_jump() && !jump_active)
+              scratch.pin_pressure_jump(cell_system,
+                                        cell->measure() /
+                                          parameters.ambient_viscosity);
+            if (with_surface_tension && cut)
               {
                 // (No timer section here: its start is collective, and
                 // only the ranks with cut cells get here.)
-                surface_generator.generate(cell);
                 const NonMatching::ImmersedSurfaceQuadrature<dim> &surface =
-                  surface_generator.get_surface_quadrature();
+                  cut_generator.get_surface_quadrature();
                 if (surface.size() > 0)
                   {
                     NonMatching::FEImmersedSurfaceValues<dim> values(

@@ -32,13 +32,23 @@ namespace Spheroid
         return std::make_unique<FE_Q<dim>>(1);
       }
 
+      /// Whether the cut cells' ambient sides get a pressure of their own
+      /// (cut-cell integration, which needs the discontinuous pressure and
+      /// the direct solver).
+      bool
+      with_pressure_jump(const FluidSolverParameters &parameters)
+      {
+        return parameters.cut_cell_integration;
+      }
+
       /// A velocity field as the flow system's function (pressure 0).
       template <int dim>
       class FlowFromVelocity : public Function<dim>
       {
       public:
-        explicit FlowFromVelocity(const Function<dim> &velocity)
-          : Function<dim>(dim + 1)
+        FlowFromVelocity(const Function<dim> &velocity,
+                         const unsigned int   n_components)
+          : Function<dim>(n_components)
           , velocity(velocity)
         {}
 
@@ -69,7 +79,9 @@ namespace Spheroid
       , fe(FE_Q<dim>(2),
            dim,
            *pressure_element<dim>(parameters.discontinuous_pressure),
-           1)
+           1,
+           FE_DGP<dim>(0),
+           with_pressure_jump(parameters) ? 1 : 0)
       , dofs(context.triangulation)
       , quadrature(3)
       , ambient_forcing(context.contact.friction)
@@ -106,10 +118,12 @@ namespace Spheroid
 
       // The layout: the iterative solver works on a velocity and a
       // pressure block, numbered component-wise.
-      std::vector<unsigned int> block_of_component(dim + 1, 0);
+      const unsigned int        n_components = fe.n_components();
+      std::vector<unsigned int> block_of_component(n_components, 0);
       if (parameters.iterative_stokes)
         {
-          block_of_component[dim] = 1;
+          for (unsigned int c = dim; c < n_components; ++c)
+            block_of_component[c] = 1;
           DoFRenumbering::component_wise(dofs, block_of_component);
         }
       const std::vector<types::global_dof_index> dofs_per_block =
@@ -135,13 +149,13 @@ namespace Spheroid
       for (unsigned int d = 0; d < dim; ++d)
         if (context.geometry.has_symmetry_plane(d))
           {
-            ComponentMask mask(dim + 1, false);
+            ComponentMask mask(n_components, false);
             mask.set(d, true);
             VectorTools::interpolate_boundary_values(
               mapping,
               dofs,
               Geometry::BoundaryId::symmetry_plane(d),
-              Functions::ZeroFunction<dim>(dim + 1),
+              Functions::ZeroFunction<dim>(n_components),
               constraints,
               mask);
           }
@@ -168,8 +182,9 @@ namespace Spheroid
 
       if (parameters.iterative_stokes)
         {
-          ComponentMask velocity(dim + 1, true);
-          velocity.set(dim, false);
+          ComponentMask velocity(n_components, false);
+          for (unsigned int d = 0; d < dim; ++d)
+            velocity.set(d, true);
           std::vector<std::vector<bool>> constant_modes;
           DoFTools::extract_constant_modes(dofs, velocity, constant_modes);
           iterative_solver.reinit(owned[0], owned[1], constant_modes, comm);
@@ -257,7 +272,8 @@ namespace Spheroid
       AssertDimension(velocity.n_components, dim);
       VectorTools::interpolate(mapping,
                                dofs,
-                               FlowFromVelocity<dim>(velocity),
+                               FlowFromVelocity<dim>(velocity,
+                                                     fe.n_components()),
                                owned_solution);
       current = owned_solution;
     }

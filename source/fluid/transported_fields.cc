@@ -14,6 +14,8 @@
 #include <deal.II/base/mpi.h>
 #include <deal.II/base/quadrature_lib.h>
 #include <deal.II/fe/fe_values.h>
+#include <deal.II/hp/q_collection.h>
+#include <deal.II/non_matching/quadrature_generator.h>
 #include <deal.II/numerics/rtree.h>
 
 #include <spheroid/core/embedded_tensors.h>
@@ -145,6 +147,7 @@ namespace Spheroid
       const DoFHandler<dim>        &flow_dof_handler,
       const FlowVector             &velocity_field,
       const double                  eps,
+      const bool                    cut_cells,
       const bool                    axisymmetric,
       TimerOutput                  &timer)
     {
@@ -205,50 +208,108 @@ namespace Spheroid
                  TableIndices<2>(2, 2);
       };
 
+      // The sample's part of a cut cell, with cut-cell integration.
+      const hp::QCollection<1>                      part_rule(QGauss<1>(2));
+      NonMatching::DiscreteQuadratureGenerator<dim> cut_generator(
+        part_rule, scalar_space.dof_handler(), transported.level_set);
+
+      // Adds the sample's share at the points of @p s_values and
+      // @p f_values, reinitialised on the cell, each point with the
+      // indicator H(q).
+      const auto add_sample_share = [&](const FEValues<dim> &s_values,
+                                        const FEValues<dim> &f_values,
+                                        const auto          &H_at) {
+        const unsigned int n_points = s_values.n_quadrature_points;
+        L.resize(n_points);
+        v.resize(n_points);
+        f_values[velocity].get_function_gradients(velocity_field, L);
+        f_values[velocity].get_function_values(velocity_field, v);
+        scalars.evaluate(s_values, transported);
+        for (unsigned int q = 0; q < n_points; ++q)
+          {
+            // Only sample material updates the tensors: the ambient
+            // medium's velocity gradients (large where it is squeezed out of
+            // a narrow gap) must not leak into the nodes on the sample's
+            // surface.
+            const double H = H_at(q);
+            const double hoop_rate =
+              axisymmetric ? v[q][0] / f_values.quadrature_point(q)[0] : 0.;
+            const Tensor<2, 3> L_3d = embedded<dim>(L[q], hoop_rate);
+            if (H == 0 || !law.admissible(L_3d))
+              continue;
+            const ElasticTensors<3> tensors =
+              law.updated_tensors(scalars.tensors(q), L_3d);
+            for (unsigned int i = 0; i < n_dofs; ++i)
+              {
+                const double w =
+                  H * s_values.shape_value(i, q) * s_values.JxW(q);
+                weight(dof_indices[i]) += w;
+                for (unsigned int c = 0; c < n_stored; ++c)
+                  {
+                    const auto index = stored_index(c);
+                    A_sum[c](dof_indices[i]) += w * tensors.maxwell[index];
+                    B_sum[c](dof_indices[i]) += w * tensors.total[index];
+                  }
+                for (unsigned int a = 0; a < 3; ++a)
+                  for (unsigned int b = 0; b < 3; ++b)
+                    L_sum[3 * a + b](dof_indices[i]) += w * L_3d[a][b];
+              }
+          }
+      };
+
       for (const auto &cell :
            scalar_space.dof_handler().active_cell_iterators())
         if (cell->is_locally_owned())
           {
             scalar_values.reinit(cell);
-            flow_values.reinit(same_cell<dim>(cell, flow_dof_handler));
-            flow_values[velocity].get_function_gradients(velocity_field, L);
-            flow_values[velocity].get_function_values(velocity_field, v);
-            scalars.evaluate(scalar_values, transported);
+            const auto flow_cell = same_cell<dim>(cell, flow_dof_handler);
+            flow_values.reinit(flow_cell);
             cell->get_dof_indices(dof_indices);
             for (unsigned int q = 0; q < n_q; ++q)
+              for (unsigned int i = 0; i < n_dofs; ++i)
+                support(dof_indices[i]) +=
+                  scalar_values.shape_value(i, q) * scalar_values.JxW(q);
+
+            if (!cut_cells)
               {
-                // Only sample material updates the tensors: the ambient
-                // medium's velocity gradients (large where it is squeezed
-                // out of a narrow gap) must not leak into the nodes on the
-                // sample's surface.
-                const double H = smoothed_heaviside(-scalars.level_set[q], eps);
-                for (unsigned int i = 0; i < n_dofs; ++i)
-                  support(dof_indices[i]) +=
-                    scalar_values.shape_value(i, q) * scalar_values.JxW(q);
-                const double hoop_rate =
-                  axisymmetric ? v[q][0] / flow_values.quadrature_point(q)[0] :
-                                 0.;
-                const Tensor<2, 3> L_3d = embedded<dim>(L[q], hoop_rate);
-                if (H == 0 || !law.admissible(L_3d))
-                  continue;
-                const ElasticTensors<3> tensors =
-                  law.updated_tensors(scalars.tensors(q), L_3d);
-                for (unsigned int i = 0; i < n_dofs; ++i)
-                  {
-                    const double w = H * scalar_values.shape_value(i, q) *
-                                     scalar_values.JxW(q);
-                    weight(dof_indices[i]) += w;
-                    for (unsigned int c = 0; c < n_stored; ++c)
-                      {
-                        const auto index = stored_index(c);
-                        A_sum[c](dof_indices[i]) += w * tensors.maxwell[index];
-                        B_sum[c](dof_indices[i]) += w * tensors.total[index];
-                      }
-                    for (unsigned int a = 0; a < 3; ++a)
-                      for (unsigned int b = 0; b < 3; ++b)
-                        L_sum[3 * a + b](dof_indices[i]) += w * L_3d[a][b];
-                  }
+                // (H_at reads the level set that add_sample_share evaluates.)
+                add_sample_share(
+                  scalar_values, flow_values, [&](const unsigned int q) {
+                    return smoothed_heaviside(-scalars.level_set[q], eps);
+                  });
+                continue;
               }
+            const auto [lowest, highest] =
+              vertex_range<dim>(cell, transported.level_set);
+            if (!(lowest < 0))
+              continue;
+            if (highest < 0)
+              {
+                add_sample_share(scalar_values,
+                                 flow_values,
+                                 [](const unsigned int) { return 1.; });
+                continue;
+              }
+            cut_generator.generate(cell);
+            const Quadrature<dim> &inside =
+              cut_generator.get_inside_quadrature();
+            if (inside.size() == 0)
+              continue;
+            FEValues<dim> inside_scalar_values(mapping,
+                                               scalar_space.fe(),
+                                               inside,
+                                               update_values |
+                                                 update_JxW_values);
+            FEValues<dim> inside_flow_values(mapping,
+                                             flow_dof_handler.get_fe(),
+                                             inside,
+                                             update_values | update_gradients |
+                                               update_quadrature_points);
+            inside_scalar_values.reinit(cell);
+            inside_flow_values.reinit(flow_cell);
+            add_sample_share(inside_scalar_values,
+                             inside_flow_values,
+                             [](const unsigned int) { return 1.; });
           }
       weight.compress(VectorOperation::add);
       support.compress(VectorOperation::add);

@@ -106,10 +106,16 @@ namespace Spheroid
 
       ScalarValuesAtPoints(const unsigned int n_points, const bool with_hoop)
         : with_hoop(with_hoop)
-        , level_set(n_points)
-        , maxwell_hoop(n_points, 1.)
-        , total_hoop(n_points, 1.)
       {
+        resize(n_points);
+      }
+
+      void
+      resize(const unsigned int n_points)
+      {
+        level_set.resize(n_points);
+        maxwell_hoop.assign(n_points, 1.);
+        total_hoop.assign(n_points, 1.);
         for (unsigned int c = 0; c < n_components; ++c)
           {
             maxwell[c].resize(n_points);
@@ -119,11 +125,13 @@ namespace Spheroid
 
       /// Fills the values from @p fields (anything with level_set,
       /// maxwell[c], total[c], maxwell_hoop and total_hoop) with @p values
-      /// reinitialised on the cell.
+      /// reinitialised on the cell (its points as many as these).
       template <class Fields>
       void
       evaluate(const dealii::FEValuesBase<dim> &values, const Fields &fields)
       {
+        if (values.n_quadrature_points != level_set.size())
+          resize(values.n_quadrature_points);
         values.get_function_values(fields.level_set, level_set);
         for (unsigned int c = 0; c < n_components; ++c)
           {

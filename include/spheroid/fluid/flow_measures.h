@@ -58,6 +58,13 @@ namespace Spheroid
       section_force(const double cell_size) const;
 
     private:
+      /// The pressure at the points of @p values (reinitialised on a cell
+      /// or face), the jump added on the ambient side (@p level_set > 0).
+      void
+      pressure_values(const dealii::FEValuesBase<dim> &values,
+                      const std::vector<double>       &level_set,
+                      std::vector<double>             &pressures) const;
+
       /// The Cauchy stress in 3D at a point (planar flow: tau_33 = 0).
       dealii::SymmetricTensor<2, 3>
       stress(const dealii::Tensor<2, dim> &velocity_gradient,

@@ -16,12 +16,15 @@
 #include <spheroid/geometry/sample_geometry.h>
 
 #include <array>
+#include <memory>
 #include <vector>
 
 namespace Spheroid
 {
   namespace Fluid
   {
+    struct FlowCellSystem;
+
     /// What one step's Stokes system depends on besides the fields.
     template <int dim>
     struct FlowStep
@@ -54,35 +57,59 @@ namespace Spheroid
                   const Geometry::SampleGeometry<dim> &geometry,
                   const bool                           with_old_velocity);
 
-      /// Evaluates the fields on a cell of the flow's and the scalars'
-      /// DoFHandlers (the same mesh cell).
+      /// Evaluates the fields at the cell's quadrature points, on a cell of
+      /// the flow's and the scalars' DoFHandlers (the same mesh cell).  With
+      /// an @p indicator in [0, 1] every point takes that value of H (a cell
+      /// the surface does not cut); without, H is the smoothed indicator.
       void
       reinit(
         const typename dealii::DoFHandler<dim>::active_cell_iterator &flow_cell,
         const typename dealii::DoFHandler<dim>::active_cell_iterator
                                      &scalar_cell,
         const TransportedFields<dim> &transported,
-        const FlowVector             &old_flow);
+        const FlowVector             &old_flow,
+        const double                  indicator = -1);
+
+      /// The same on one side of a cut cell: the points of @p part (the
+      /// cell's inside or outside quadrature), all with H = @p indicator.
+      /// With @p jump_active the flow's pressure jump (component dim + 1)
+      /// adds to the pressure on the ambient side (H = 0); elsewhere its
+      /// shape functions count as zero.
+      void
+      reinit(
+        const typename dealii::DoFHandler<dim>::active_cell_iterator &flow_cell,
+        const typename dealii::DoFHandler<dim>::active_cell_iterator
+                                      &scalar_cell,
+        const TransportedFields<dim>  &transported,
+        const FlowVector              &old_flow,
+        const dealii::Quadrature<dim> &part,
+        const double                   indicator,
+        const bool                     jump_active);
 
       /// Makes quadrature point @p q the current one; @p eps is the
-      /// indicator's half-width.
+      /// smoothed indicator's half-width.
       void
       select_point(const unsigned int q, const double eps);
 
       unsigned int
       n_points() const
       {
-        return quadrature_size;
+        return flow_values->n_quadrature_points;
       }
+
+      /// Holds the pressure jump's DoFs of a cell where the jump is not
+      /// active at zero (nothing else couples them there): @p scale on
+      /// their diagonal.
+      void
+      pin_pressure_jump(FlowCellSystem &cell, const double scale) const;
 
       const Geometry::SampleGeometry<dim> &geometry;
       const bool                           axisymmetric;
-      dealii::FEValues<dim>                flow_values;
-      dealii::FEValues<dim>                scalar_values;
       ScalarValuesAtPoints<dim>            scalars;
       /// Local index of the shape function of node I and component a.
       std::vector<std::array<unsigned int, dim>> node_dofs;
-      std::vector<unsigned int>                  pressure_dofs;
+      /// The pressure's DoFs, the jump's (if any) among them.
+      std::vector<unsigned int> pressure_dofs;
 
       // At the current point:
       unsigned int                        q = 0;
@@ -97,8 +124,27 @@ namespace Spheroid
       std::vector<dealii::Tensor<1, dim>> old_velocity;
 
     private:
-      unsigned int quadrature_size;
-      bool         with_old_velocity;
+      void
+      evaluate_fields(const TransportedFields<dim> &transported,
+                      const FlowVector             &old_flow);
+
+      const dealii::Mapping<dim>       &mapping;
+      const dealii::FESystem<dim>      &flow_fe;
+      const dealii::FiniteElement<dim> &scalar_fe;
+      /// On the cell's own quadrature.
+      dealii::FEValues<dim> cell_flow_values, cell_scalar_values;
+      /// On the part of a cut cell last selected.
+      std::unique_ptr<dealii::FEValues<dim>> part_flow_values,
+        part_scalar_values;
+      /// The values in use: the cell's or the part's.
+      dealii::FEValues<dim> *flow_values, *scalar_values;
+      /// H of every point, or negative for the smoothed indicator.
+      double fixed_indicator = -1;
+      /// Whether each of pressure_dofs belongs to the jump, and the factor
+      /// of the jump's shape functions on the current part.
+      std::vector<bool> is_jump_dof;
+      double            jump_factor = 0;
+      bool              with_old_velocity;
     };
 
     /// One cell's share of the system.

@@ -21,8 +21,11 @@ namespace Spheroid
       double ambient_viscosity = 1e-2;
       /// The ambient plate forcing is this factor times the ambient
       /// viscosity over the squared cell size [Pa s / m^2].
-      double       ambient_plate_penalty  = 1000;
-      double       interface_thickness    = 1;
+      double ambient_plate_penalty = 1000;
+      double interface_thickness   = 1;
+      /// The cut cells' two sides integrated apart (H exactly 0 or 1), else
+      /// the smoothed indicator everywhere.
+      bool         cut_cell_integration   = false;
       unsigned int max_contact_iterations = 20;
       double       max_interface_courant  = 1;
       bool         reinitialise_level_set = true;

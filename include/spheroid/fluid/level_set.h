@@ -69,6 +69,15 @@ namespace Spheroid
         return lowest < 0 && highest > 0;
       }
 
+      /// Whether @p cell lies in the sample: phi < 0 at all its vertices
+      /// (then everywhere in it: phi is multilinear).
+      static bool
+      inside(const typename dealii::DoFHandler<dim>::active_cell_iterator &cell,
+             const Vector &level_set)
+      {
+        return vertex_range<dim>(cell, level_set).second < 0;
+      }
+
       /// Volume of phi < 0 and area of phi = 0 in the computed part
       /// (axisymmetric: with the weight 2 pi r).
       std::pair<double, double>

@@ -54,12 +54,14 @@ namespace Spheroid
 
     /**
      * The Stokes problem of a fluid step: velocity and pressure (Q2-P1disc,
-     * or Taylor-Hood Q2-Q1) on the whole box, with the sample's viscoelastic
-     * stress linearised about the transported tensors, the ambient
-     * Newtonian medium, the optional terms (inertia, weight, surface
-     * tension), and the plates: on the ambient medium a penalty forcing, on
-     * the sample's surface the solid's unilateral penalty law, iterated to a
-     * fixed active set.
+     * or Taylor-Hood Q2-Q1) on the whole box (with cut-cell integration and
+     * the direct solver, a cut cell's ambient side has a pressure of its
+     * own: the P1disc pressure plus the second component, the jump), with the
+     * sample's viscoelastic stress linearised about the transported tensors,
+     * the ambient Newtonian medium, the optional terms (inertia, weight,
+     * surface tension), and the plates: on the ambient medium a penalty
+     * forcing, on the sample's surface the solid's unilateral penalty law,
+     * iterated to a fixed active set.
      *
      * The block layout is fixed when the DoFs are distributed: one block
      * for the direct solver, velocity and pressure blocks (DoFs numbered
@@ -151,6 +153,14 @@ namespace Spheroid
       deserialize();
       void
       release_transfer();
+
+      /// Whether the flow carries the pressure jump of the cut cells (its
+      /// component dim + 1).
+      bool
+      has_pressure_jump() const
+      {
+        return fe.n_components() > dim + 1;
+      }
 
     private:
       /// Holds one velocity DoF of each direction that nothing else fixes

@@ -66,8 +66,10 @@ namespace Spheroid
        * step's transport of the last state) and the velocity @p
        * velocity_field (of @p flow_dof_handler, velocity first): each node's
        * tensors are updated with the sample's velocity gradient lumped to
-       * that node (weighted with the smoothed sample indicator of half-width
-       * @p eps), so that a node changes by its own step deformation only.
+       * that node (over the sample's part of the cut cells with @p
+       * cut_cells, else weighted with the smoothed sample indicator of
+       * half-width @p eps), so that a node changes by its own step
+       * deformation only.
        * Where a node's transported tensors are not positive definite or its
        * gradient would fold the step's deformation, the node takes the
        * lumped projection of the tensors updated at the quadrature points
@@ -81,6 +83,7 @@ namespace Spheroid
                      const dealii::DoFHandler<dim> &flow_dof_handler,
                      const FlowVector              &velocity_field,
                      const double                   eps,
+                     const bool                     cut_cells,
                      const bool                     axisymmetric,
                      dealii::TimerOutput           &timer);
 
