@@ -224,14 +224,19 @@ namespace Spheroid
     std::ostringstream line;
     line << "step " << std::setw(4) << step << "  t = " << std::setw(8)
          << std::fixed << std::setprecision(3) << t
-         << " s  dt = " << std::setprecision(3) << dt << "  "
-         << Loading::LoadingSchedule::phase_name(schedule.phase(t))
-         << "  force = " << std::setprecision(3)
-         << 1e6 * statistics->last_value("force")
-         << (geometry.force_is_per_unit_depth() ? " uN/m" : " uN")
-         << "  height = " << 1e6 * statistics->last_value("height")
-         << " um  newton " << status.n_nonlinear_iterations << ": "
-         << status.summary;
+         << " s  dt = " << std::setprecision(3) << dt << "  ";
+    // A scene without plates (a doublet) has no loading phases and no
+    // plate force.
+    if (geometry.shape().between_plates())
+      line << Loading::LoadingSchedule::phase_name(schedule.phase(t))
+           << "  force = " << std::setprecision(3)
+           << 1e6 * statistics->last_value("force")
+           << (geometry.force_is_per_unit_depth() ? " uN/m" : " uN") << "  ";
+    else
+      line << "no plates  ";
+    line << "height = " << std::setprecision(3)
+         << 1e6 * statistics->last_value("height") << " um  newton "
+         << status.n_nonlinear_iterations << ": " << status.summary;
     pcout << line.str() << std::endl;
   }
 
