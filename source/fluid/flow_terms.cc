@@ -69,13 +69,14 @@ namespace Spheroid
       const FlowVector                                     &old_flow,
       const double                                          indicator)
     {
-      flow_values   = &cell_flow_values;
-      scalar_values = &cell_scalar_values;
-      flow_values->reinit(flow_cell);
-      scalar_values->reinit(scalar_cell);
+      use_values(cell_flow_values,
+                 cell_scalar_values,
+                 flow_cell,
+                 scalar_cell,
+                 transported,
+                 old_flow);
       fixed_indicator = indicator;
       jump_factor     = 0;
-      evaluate_fields(transported, old_flow);
     }
 
 
@@ -99,22 +100,32 @@ namespace Spheroid
                                                            scalar_fe,
                                                            part,
                                                            update_values);
-      flow_values        = part_flow_values.get();
-      scalar_values      = part_scalar_values.get();
-      flow_values->reinit(flow_cell);
-      scalar_values->reinit(scalar_cell);
+      use_values(*part_flow_values,
+                 *part_scalar_values,
+                 flow_cell,
+                 scalar_cell,
+                 transported,
+                 old_flow);
       fixed_indicator = indicator;
       jump_factor     = jump_active ? 1 - indicator : 0;
-      evaluate_fields(transported, old_flow);
     }
 
 
 
     template <int dim>
     void
-    FlowScratch<dim>::evaluate_fields(const TransportedFields<dim> &transported,
-                                      const FlowVector             &old_flow)
+    FlowScratch<dim>::use_values(
+      FEValues<dim>                                        &flow,
+      FEValues<dim>                                        &scalar,
+      const typename DoFHandler<dim>::active_cell_iterator &flow_cell,
+      const typename DoFHandler<dim>::active_cell_iterator &scalar_cell,
+      const TransportedFields<dim>                         &transported,
+      const FlowVector                                     &old_flow)
     {
+      flow_values   = &flow;
+      scalar_values = &scalar;
+      flow_values->reinit(flow_cell);
+      scalar_values->reinit(scalar_cell);
       scalars.evaluate(*scalar_values, transported);
       if (with_old_velocity)
         {

@@ -124,9 +124,17 @@ namespace Spheroid
       std::vector<dealii::Tensor<1, dim>> old_velocity;
 
     private:
+      /// Makes @p flow and @p scalar the values in use, reinitialised on
+      /// the cell, and evaluates the fields at their points.
       void
-      evaluate_fields(const TransportedFields<dim> &transported,
-                      const FlowVector             &old_flow);
+      use_values(
+        dealii::FEValues<dim>                                        &flow,
+        dealii::FEValues<dim>                                        &scalar,
+        const typename dealii::DoFHandler<dim>::active_cell_iterator &flow_cell,
+        const typename dealii::DoFHandler<dim>::active_cell_iterator
+                                     &scalar_cell,
+        const TransportedFields<dim> &transported,
+        const FlowVector             &old_flow);
 
       const dealii::Mapping<dim>       &mapping;
       const dealii::FESystem<dim>      &flow_fe;
