@@ -106,22 +106,23 @@ namespace Spheroid
                   has_pressure_jump() &&
                   std::min(outside_fraction, 1 - outside_fraction) >=
                     minimal_jump_fraction;
-                scratch.reinit(cell,
-                               scalar_cell,
-                               transported,
-                               old,
-                               cut_generator.get_inside_quadrature(),
-                               1.,
-                               jump_active);
-                add_terms();
-                scratch.reinit(cell,
-                               scalar_cell,
-                               transported,
-                               old,
-                               outside,
-                               0.,
-                               jump_active);
-                add_terms();
+                // (A part is empty where the surface only touches a
+                // vertex.)
+                for (const auto &[part, indicator] :
+                     {std::make_pair(&cut_generator.get_inside_quadrature(),
+                                     1.),
+                      std::make_pair(&outside, 0.)})
+                  if (part->size() > 0)
+                    {
+                      scratch.reinit(cell,
+                                     scalar_cell,
+                                     transported,
+                                     old,
+                                     *part,
+                                     indicator,
+                                     jump_active);
+                      add_terms();
+                    }
               }
             else if (cut_cells)
               {
