@@ -17,8 +17,6 @@
 #include <spheroid/io/screen_log.h>
 #include <spheroid/io/statistics_columns.h>
 
-#include <dlfcn.h>
-
 #include <cstdlib>
 #include <ctime>
 #include <fstream>
@@ -236,30 +234,12 @@ namespace
   {
     setenv("OMPI_MCA_sharedfp", "^sm", /* overwrite = */ 0);
   }
-
-  /// One BLAS thread a rank.  The direct solvers' dense fronts are small, so
-  /// OpenBLAS's further threads gain almost nothing and spin on the other
-  /// cores, which a second rank or a fit's concurrent forward runs need
-  /// (doc/benchmarks.md, Fits).  A user's own OPENBLAS_NUM_THREADS is kept.
-  /// OpenBLAS reads that variable when it is loaded, before main, so the
-  /// count is set through its own function, where OpenBLAS is the BLAS.
-  void
-  use_one_blas_thread()
-  {
-    if (std::getenv("OPENBLAS_NUM_THREADS") != nullptr)
-      return;
-    using SetThreads = void (*)(int);
-    if (const auto set_threads = reinterpret_cast<SetThreads>(
-          dlsym(RTLD_DEFAULT, "openblas_set_num_threads")))
-      set_threads(1);
-  }
 } // namespace
 
 int
 main(int argc, char **argv)
 {
   avoid_shared_memory_file_pointers();
-  use_one_blas_thread();
   dealii::Utilities::MPI::MPI_InitFinalize mpi(argc, argv, 1);
   const bool                               is_root =
     (dealii::Utilities::MPI::this_mpi_process(MPI_COMM_WORLD) == 0);

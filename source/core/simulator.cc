@@ -1,6 +1,7 @@
 #include <deal.II/base/mpi.h>
 #include <deal.II/lac/solver_control.h>
 
+#include <spheroid/core/blas_threads.h>
 #include <spheroid/core/model_registry.h>
 #include <spheroid/core/simulator.h>
 #include <spheroid/core/solve_failure.h>
@@ -74,6 +75,7 @@ namespace Spheroid
     , triangulation(mpi_communicator, Triangulation<dim>::maximum_smoothing)
     , checkpoint(prm.get("Output directory"), mpi_communicator)
   {
+    use_one_blas_thread();
     run_parameters.parse_parameters(prm);
     material.parse_parameters(prm);
     physics.parse_parameters(prm);
