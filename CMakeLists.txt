@@ -20,6 +20,10 @@ endforeach()
 
 # The optimiser of the fits (source/fit/least_squares.cc).
 find_package(Ceres REQUIRED)
+# MUMPS, called directly for symmetric matrices (source/core/mumps_solver.cc);
+# deal.II's Trilinos already depends on it.
+find_library(MUMPS_LIBRARY dmumps REQUIRED)
+find_path(MUMPS_INCLUDE_DIR dmumps_c.h REQUIRED)
 
 find_program(CCACHE_PROGRAM ccache)
 if(CCACHE_PROGRAM)
@@ -45,11 +49,13 @@ add_dependencies(spheroid_lib spheroid_version_info)
 target_include_directories(spheroid_lib PRIVATE ${CMAKE_BINARY_DIR}/generated)
 set_target_properties(spheroid_lib PROPERTIES OUTPUT_NAME spheroid)
 deal_ii_setup_target(spheroid_lib)
-# Ceres is private: no header of the library includes it, so a downstream
+# Ceres and MUMPS are private: no header of the library includes them, so a downstream
 # code needs neither its headers nor its package.  (deal_ii_setup_target
 # uses the plain signature of target_link_libraries, which admits no
 # PRIVATE; the LINK_LIBRARIES property is what PRIVATE sets.)
-set_property(TARGET spheroid_lib APPEND PROPERTY LINK_LIBRARIES Ceres::ceres)
+set_property(TARGET spheroid_lib APPEND PROPERTY LINK_LIBRARIES Ceres::ceres
+  ${MUMPS_LIBRARY})
+target_include_directories(spheroid_lib PRIVATE ${MUMPS_INCLUDE_DIR})
 
 add_executable(spheroid app/spheroid.cc)
 target_link_libraries(spheroid spheroid_lib)

@@ -11,9 +11,11 @@ cd "$(dirname "$0")/.."
 # through update-alternatives).
 # python3-matplotlib: the reports (scripts/report-*.py) draw their figures.
 # libceres-dev: Ceres Solver, the optimiser of the fits (subsection Fit).
+# libmumps-dev: MUMPS, which the solid calls directly for its symmetric
+# tangent (deal.II's Trilinos brings it too).
 # git: the build records the commit it was made from (spheroid --version).
 packages=(libdeal.ii-dev cmake make g++ numdiff openmpi-bin ccache libopenblas0-pthread
-          python3-matplotlib libceres-dev git)
+          python3-matplotlib libceres-dev libmumps-dev git)
 missing=()
 for p in "${packages[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")

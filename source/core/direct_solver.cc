@@ -18,10 +18,12 @@ namespace Spheroid
 
   DirectSolver::DirectSolver(const std::string &solver_name,
                              const std::string &entry,
-                             const bool         metis_ordering)
+                             const bool         metis_ordering,
+                             const bool         symmetric)
     : solver_name(solver_name)
     , entry(entry)
     , metis_ordering(metis_ordering)
+    , symmetric(symmetric)
   {}
 
 
@@ -105,6 +107,7 @@ namespace Spheroid
   {
     solver.reset();
     problem.reset();
+    mumps.reset();
     bound_matrix = bound_x = bound_rhs = nullptr;
     factorised                         = false;
   }
@@ -119,6 +122,27 @@ namespace Spheroid
   {
     if (bound_matrix != &matrix || bound_x != &x || bound_rhs != &rhs)
       reset();
+    if (symmetric && solver_name == "Amesos_Mumps")
+      {
+        if (!mumps)
+          {
+            if (metis_ordering)
+              compute_metis_ordering(matrix);
+            mumps = std::make_unique<MumpsSolver>(matrix.get_mpi_communicator(),
+                                                  /* symmetric = */ true);
+            mumps->analyse(matrix, pivot_order);
+            bound_matrix = &matrix;
+            bound_x      = &x;
+            bound_rhs    = &rhs;
+          }
+        if (refactorise || !factorised)
+          {
+            mumps->factorise(matrix);
+            factorised = true;
+          }
+        mumps->solve(x, rhs);
+        return;
+      }
     if (!solver)
       {
         problem = std::make_unique<Epetra_LinearProblem>(

@@ -63,9 +63,13 @@ namespace Spheroid
       , mapping(parameters.displacement_degree)
       , quadrature(parameters.displacement_degree + 1)
       , face_quadrature(parameters.displacement_degree + 1)
+      // The tangent is symmetric: over a step the law is hyperelastic in the
+      // deformation (the history at the step's start fixed), and the
+      // plates' penalties, frictionless or anchored, are springs.
       , direct_solver(parameters.direct_solver,
                       "Solid solver/Direct solver",
-                      parameters.metis_ordering)
+                      parameters.metis_ordering,
+                      /* symmetric = */ true)
     {
       const double R = context.geometry.radius;
       // Forces are per unit depth in planar 2D.

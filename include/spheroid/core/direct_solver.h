@@ -5,6 +5,8 @@
 #include <deal.II/lac/trilinos_sparse_matrix.h>
 #include <deal.II/lac/trilinos_vector.h>
 
+#include <spheroid/core/mumps_solver.h>
+
 #include <Amesos_BaseSolver.h>
 #include <Epetra_LinearProblem.h>
 
@@ -15,11 +17,13 @@
 namespace Spheroid
 {
   /**
-   * A parallel sparse direct solver (Trilinos Amesos: MUMPS or KLU) bound to
-   * one matrix and one pair of vectors.  The sparsity pattern of a model's
-   * matrix is fixed between mesh changes, so the ordering and the symbolic
-   * factorisation are done at the first solve and kept; later solves repeat
-   * only the numeric factorisation.  Call reset() when the pattern changes.
+   * A parallel sparse direct solver (MUMPS or KLU) bound to one matrix and
+   * one pair of vectors.  The sparsity pattern of a model's matrix is fixed
+   * between mesh changes, so the ordering and the symbolic factorisation
+   * are done at the first solve and kept; later solves repeat only the
+   * numeric factorisation.  Call reset() when the pattern changes.  MUMPS
+   * runs through Trilinos Amesos, or directly (MumpsSolver) for a model
+   * whose matrices are symmetric, which Amesos_Mumps cannot exploit.
    */
   class DirectSolver
   {
@@ -29,10 +33,12 @@ namespace Spheroid
     /// @p metis_ordering MUMPS factorises in the nested-dissection order
     /// that METIS computes from the matrix graph (gathered on rank 0),
     /// instead of the ordering it chooses itself (Debian's MUMPS has PORD,
-    /// AMD, AMF and QAMD).
+    /// AMD, AMF and QAMD).  @p symmetric: every matrix to be solved is
+    /// symmetric, and MUMPS factorises it as L D L^T.
     DirectSolver(const std::string &solver_name,
                  const std::string &entry,
-                 const bool         metis_ordering = false);
+                 const bool         metis_ordering = false,
+                 const bool         symmetric      = false);
 
     /// Declares "Direct solver ordering" (automatic | metis) in the current
     /// subsection of @p prm, for a model whose direct solver takes it.
@@ -62,6 +68,8 @@ namespace Spheroid
     std::string                           solver_name;
     std::string                           entry;
     bool                                  metis_ordering;
+    bool                                  symmetric;
+    std::unique_ptr<MumpsSolver>          mumps;
     std::vector<int>                      pivot_order;
     std::unique_ptr<Epetra_LinearProblem> problem;
     std::unique_ptr<Amesos_BaseSolver>    solver;
