@@ -49,42 +49,57 @@ namespace Spheroid
           const unsigned int  n = problem.n_residuals;
           std::vector<double> y(parameters[0], parameters[0] + p);
           const bool          want_jacobian = jacobians && jacobians[0];
-          if (want_jacobian && y == cached_point)
+          // Ceres evaluates a trial point's residuals, then, once it has
+          // accepted the point, its Jacobian: the cache answers the second
+          // call, or the base point of its differences.
+          const bool known = (y == cached_point);
+          if (known && (!want_jacobian || cached_has_jacobian))
             {
               std::copy(cached_residuals.begin(),
                         cached_residuals.end(),
                         residuals);
-              std::copy(cached_jacobian.begin(),
-                        cached_jacobian.end(),
-                        jacobians[0]);
+              if (want_jacobian)
+                std::copy(cached_jacobian.begin(),
+                          cached_jacobian.end(),
+                          jacobians[0]);
               return true;
             }
 
-          if (want_jacobian && problem.evaluate_with_jacobian)
+          if (problem.evaluate_with_jacobian)
             {
+              // The sensitivities cost a fraction of a run, so every point
+              // gets its Jacobian: most trial points are accepted.
               std::vector<double>              r;
               std::vector<std::vector<double>> jacobian;
               ++forward_runs;
               if (!problem.evaluate_with_jacobian(physical(y), r, jacobian) ||
                   r.size() != n)
                 return false;
-              std::copy(r.begin(), r.end(), residuals);
+              cached_point = y;
+              cached_residuals.assign(r.begin(), r.end());
+              cached_jacobian.resize(n * p);
               for (unsigned int i = 0; i < n; ++i)
                 for (unsigned int k = 0; k < p; ++k)
-                  jacobians[0][i * p + k] =
+                  cached_jacobian[i * p + k] =
                     (static_cast<int>(k) == held ? 0 :
                                                    jacobian[k][i] * scale[k]);
-              cached_point = y;
-              cached_residuals.assign(residuals, residuals + n);
-              cached_jacobian.assign(jacobians[0], jacobians[0] + n * p);
+              cached_has_jacobian = true;
+              std::copy(r.begin(), r.end(), residuals);
+              if (want_jacobian)
+                std::copy(cached_jacobian.begin(),
+                          cached_jacobian.end(),
+                          jacobians[0]);
               return true;
             }
 
-          // The batch: the point, then for each parameter the points a
-          // step above and below it that the bounds allow.
-          std::vector<std::vector<double>> batch{physical(y)};
-          std::vector<double>              step(p);
-          std::vector<int>                 above(p, -1), below(p, -1);
+          // The batch: the point unless its residuals are known, then for
+          // each parameter the points a step above and below it that the
+          // bounds allow.
+          std::vector<std::vector<double>> batch;
+          if (!known)
+            batch.push_back(physical(y));
+          std::vector<double> step(p);
+          std::vector<int>    above(p, -1), below(p, -1);
           if (want_jacobian)
             for (unsigned int k = 0; k < p; ++k)
               if (static_cast<int>(k) != held)
@@ -107,9 +122,17 @@ namespace Spheroid
           const std::vector<std::vector<double>> results =
             problem.evaluate(batch);
           forward_runs += batch.size();
-          if (results[0].size() != n)
-            return false;
-          std::copy(results[0].begin(), results[0].end(), residuals);
+          if (!known)
+            {
+              if (results[0].size() != n)
+                return false;
+              cached_point = y;
+              cached_residuals.assign(results[0].begin(), results[0].end());
+              cached_has_jacobian = false;
+            }
+          std::copy(cached_residuals.begin(),
+                    cached_residuals.end(),
+                    residuals);
           if (!want_jacobian)
             return true;
 
@@ -127,16 +150,15 @@ namespace Spheroid
               if (!up && !down)
                 return false;
               const std::vector<double> &plus =
-                up ? results[above[k]] : results[0];
+                up ? results[above[k]] : cached_residuals;
               const std::vector<double> &minus =
-                down ? results[below[k]] : results[0];
+                down ? results[below[k]] : cached_residuals;
               const double width = (up ? step[k] : 0) + (down ? step[k] : 0);
               for (unsigned int i = 0; i < n; ++i)
                 J[i * p + k] = (plus[i] - minus[i]) / width;
             }
-          cached_point = y;
-          cached_residuals.assign(residuals, residuals + n);
           cached_jacobian.assign(J, J + n * p);
+          cached_has_jacobian = true;
           return true;
         }
 
@@ -163,6 +185,7 @@ namespace Spheroid
 
         mutable std::vector<double> cached_point, cached_residuals,
           cached_jacobian;
+        mutable bool cached_has_jacobian = false;
       };
 
 

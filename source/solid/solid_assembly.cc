@@ -300,6 +300,20 @@ namespace Spheroid
                 copy.cell_matrix(i, j) = copy.cell_matrix(j, i);
         }
 
+      add_plate_terms(cell, scratch, copy, with_matrix);
+    }
+
+
+
+    template <int dim>
+    void
+    SolidModel<dim>::add_plate_terms(const CellIterator &cell,
+                                     ScratchData        &scratch,
+                                     CopyData           &copy,
+                                     const bool          with_matrix) const
+    {
+      const FEValuesExtractors::Vector displacement(0);
+      const unsigned int               n_dofs = fe.n_dofs_per_cell();
       // Rigid plates act on the free surface.
       if (plates.plates.empty() || !cell->at_boundary())
         return;
@@ -442,6 +456,27 @@ namespace Spheroid
       measures.contact_area = Utilities::MPI::sum(measures.contact_area, comm);
       measures.max_penetration =
         Utilities::MPI::max(measures.max_penetration, comm);
+    }
+
+
+
+    template <int dim>
+    Contact::PlateForces
+    SolidModel<dim>::plate_forces() const
+    {
+      ScratchData          scratch(mapping, fe, quadrature, face_quadrature);
+      CopyData             copy(fe.n_dofs_per_cell());
+      Contact::PlateForces forces;
+      for (const auto &cell : dof_handler.active_cell_iterators())
+        if (cell->is_locally_owned() && cell->at_boundary())
+          {
+            copy.cell_rhs = 0;
+            copy.measures = StateMeasures();
+            add_plate_terms(cell, scratch, copy, false);
+            forces.upper += copy.measures.plate_forces.upper;
+            forces.lower += copy.measures.plate_forces.lower;
+          }
+      return forces.summed(context.mpi_communicator);
     }
 
 

@@ -439,20 +439,16 @@ namespace Spheroid
 
           // Backtracking line search on the residual norm.  Trials assemble
           // the residual only; the tangent follows once a trial is accepted
-          // and the iteration has not converged yet.  The full step from the
-          // predictor is nearly always accepted without converging, so that
-          // trial assembles the tangent with its residual in one pass
-          // instead of a second pass over the cells.
+          // and the iteration has not converged yet (from a good predictor
+          // most steps converge at the first trial).
           Vector base(solution_owned);
           double step = 1, trial_residual = HUGE_VAL;
-          bool   tangent_assembled = false;
           for (unsigned int ls = 0;; ++ls)
             {
               Vector trial(base);
               trial.add(step, newton_update);
               set_solution(trial);
-              tangent_assembled = (iteration == 0 && ls == 0);
-              assemble(tangent_assembled);
+              assemble(false);
               trial_residual = measures.valid ? residual_norm() : HUGE_VAL;
               if (trial_residual < (1 - 1e-4 * step) * residual ||
                   ls == parameters.max_line_search_steps)
@@ -464,8 +460,7 @@ namespace Spheroid
           history_line << " " << residual / initial_residual;
           if (step < 1)
             history_line << "(ls " << step << ")";
-          if (std::isfinite(residual) && !newton_converged(residual) &&
-              !tangent_assembled)
+          if (std::isfinite(residual) && !newton_converged(residual))
             assemble(true);
         }
 

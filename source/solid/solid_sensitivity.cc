@@ -204,10 +204,9 @@ namespace Spheroid
                                   update_size;
               moved.add(step, newton_update);
               set_solution(moved);
-              assemble(false);
-              force_derivatives[k] += (measures.plate_forces.upper -
-                                       base_measures.plate_forces.upper) /
-                                      step;
+              force_derivatives[k] +=
+                (plate_forces().upper - base_measures.plate_forces.upper) /
+                step;
               moved = converged;
               moved.add(eps, newton_update);
               set_solution(moved);

@@ -24,7 +24,7 @@ namespace Spheroid
                         "Newton stops when the residual has fallen by this "
                         "factor ...");
       prm.declare_entry("Absolute tolerance",
-                        "1e-11",
+                        "1e-8",
                         Patterns::Double(0, 1),
                         "... or is below this fraction of the force scale "
                         "G0 Radius^2.");

@@ -38,7 +38,7 @@ namespace Spheroid
 
       unsigned int displacement_degree   = 2;
       double       relative_tolerance    = 1e-8;
-      double       absolute_tolerance    = 1e-11;
+      double       absolute_tolerance    = 1e-8;
       unsigned int max_newton_iterations = 15;
       unsigned int max_line_search_steps = 5;
       std::string  direct_solver         = "Amesos_Mumps";
@@ -147,6 +147,17 @@ namespace Spheroid
                         ScratchData        &scratch,
                         CopyData           &copy,
                         const bool          with_matrix) const;
+      /// The plates' tractions on the cell's free-surface faces (rhs,
+      /// tangent with @p with_matrix) and their forces in copy.measures.
+      void
+      add_plate_terms(const CellIterator &cell,
+                      ScratchData        &scratch,
+                      CopyData           &copy,
+                      const bool          with_matrix) const;
+      /// The plates' forces on the current solution: the surface terms
+      /// alone, without the cells' volume terms.
+      Contact::PlateForces
+      plate_forces() const;
       void
       update_history();
       std::vector<double>
