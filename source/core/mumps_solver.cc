@@ -96,10 +96,13 @@ namespace Spheroid
   void
   MumpsSolver::copy_values(const TrilinosWrappers::SparseMatrix &matrix)
   {
-    // In place: MUMPS keeps a pointer to the values.
+    // In place: MUMPS keeps a pointer to the values.  Every rank learns
+    // whether any rank's pattern changed (by its number of entries), so
+    // that all stop before MUMPS' collective phases.
     const Epetra_CrsMatrix &epetra = matrix.trilinos_matrix();
-    AssertThrow(static_cast<std::size_t>(epetra.NumMyNonzeros()) ==
-                  read_entry.size(),
+    const bool              same_pattern =
+      static_cast<std::size_t>(epetra.NumMyNonzeros()) == read_entry.size();
+    AssertThrow(Utilities::MPI::min(same_pattern ? 1 : 0, comm) == 1,
                 ExcMessage("MUMPS: the matrix's pattern changed since its "
                            "analysis."));
     std::size_t entry = 0, i = 0;
