@@ -75,8 +75,9 @@ namespace Spheroid
     DMUMPS_STRUC_C &mumps = instance->mumps;
     mumps.job             = job;
     dmumps_c(&mumps);
-    // Too little working memory: MUMPS asks for a larger relaxation; a few
-    // doublings are always enough.
+    // Too little working memory (delayed pivots need more than MUMPS
+    // estimated): the phase is repeated with the relaxation doubled, up to
+    // four times.
     for (unsigned int retry = 0; retry < 4 && lacks_memory(mumps.infog[0]);
          ++retry)
       {
