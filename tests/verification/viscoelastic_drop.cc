@@ -8,8 +8,8 @@
 // - the paper's law: two exponentials towards the arrested deformation
 //   G_inf / (G_inf + k) = 0.487 D0 that the spring keeps; the mean of
 //   D / D0 over the last second within 1 % of the exact one's (measured
-//   0.10 %), the curve within 2 % of D0 (measured 1.75 %, mostly the time
-//   step's error in the fast exponential);
+//   0.10 %), the curve within 2 % of D0 (measured 1.75 %: the time step's
+//   error in the fast exponential and the finite deformation's);
 // - a remodelling time of 2 s: three exponentials and no arrest, the curve
 //   within 2 % of D0 (measured 1.8 %).
 // The volume is kept in both.
