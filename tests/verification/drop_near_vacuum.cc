@@ -18,6 +18,7 @@
 #include <iomanip>
 #include <sstream>
 
+#include "drop_tools.h"
 #include "verification_tools.h"
 
 using namespace dealii;
@@ -84,22 +85,8 @@ namespace
     const auto statistics = Testing::run_scene(prm_text);
     Testing::check_volume_kept(statistics, 1e-3);
 
-    const std::vector<double> &t  = statistics.column("time");
-    const std::vector<double> &H  = statistics.column("height");
-    const std::vector<double> &W  = statistics.column("width");
-    double                     st = 0, sy = 0, stt = 0, sty = 0;
-    unsigned int               n = 0;
-    for (unsigned int i = 1; i < t.size(); ++i)
-      {
-        const double y = std::log((H[i] - W[i]) / (H[i] + W[i]));
-        st += t[i];
-        sy += y;
-        stt += t[i] * t[i];
-        sty += t[i] * y;
-        ++n;
-      }
-    return {(H[0] - W[0]) / (H[0] + W[0]),
-            -(n * sty - st * sy) / (n * stt - st * st)};
+    return {Testing::drop_deformation(statistics).front(),
+            Testing::deformation_decay_rate(statistics)};
   }
 } // namespace
 

@@ -15,6 +15,7 @@
 // - inertia at the paper's Reynolds number changes nothing; a dense drop
 //   released from rest starts with its added-mass acceleration.
 
+#include "drop_tools.h"
 #include "verification_tools.h"
 
 #include <fstream>
@@ -349,24 +350,9 @@ namespace
         set End time = 0.3
       end
     )");
-    // Least-squares slope of log D over the rows after the first step.
-    const std::vector<double> &t  = result.column("time");
-    const std::vector<double> &H  = result.column("height");
-    const std::vector<double> &W  = result.column("width");
-    double                     st = 0, sy = 0, stt = 0, sty = 0;
-    unsigned int               n = 0;
-    for (unsigned int i = 1; i < t.size(); ++i)
-      {
-        const double y = std::log((H[i] - W[i]) / (H[i] + W[i]));
-        st += t[i];
-        sy += y;
-        stt += t[i] * t[i];
-        sty += t[i] * y;
-        ++n;
-      }
-    const double rate = -(n * sty - st * sy) / (n * stt - st * st);
-    std::cout << "  D from " << (H[0] - W[0]) / (H[0] + W[0]) << " to "
-              << (H.back() - W.back()) / (H.back() + W.back())
+    const double rate   = Testing::deformation_decay_rate(result);
+    const std::vector<double> D = Testing::drop_deformation(result);
+    std::cout << "  D from " << D.front() << " to " << D.back()
               << ", decay rate " << rate << " /s, exact " << 1 / relaxation_time
               << " /s" << std::endl;
     Testing::check_below("|decay rate / exact - 1|",

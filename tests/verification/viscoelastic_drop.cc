@@ -18,6 +18,7 @@
 
 #include <fstream>
 
+#include "drop_tools.h"
 #include "verification_tools.h"
 
 using namespace dealii;
@@ -87,14 +88,13 @@ namespace
     material.parse_parameters(prm);
     const Spheroid::Verification::DropRelaxation drop(material, R, gamma_s);
 
-    DropComparison             result;
-    const std::vector<double> &H = statistics.column("height");
-    const std::vector<double> &W = statistics.column("width");
+    DropComparison            result;
+    const std::vector<double> D  = Testing::drop_deformation(statistics);
+    const double              D0 = D.front();
     result.time                  = statistics.column("time");
-    const double D0              = (H[0] - W[0]) / (H[0] + W[0]);
-    for (unsigned int i = 0; i < H.size(); ++i)
+    for (unsigned int i = 0; i < D.size(); ++i)
       {
-        result.deformation.push_back((H[i] - W[i]) / (H[i] + W[i]) / D0);
+        result.deformation.push_back(D[i] / D0);
         result.exact.push_back(drop.deformation_ratio(result.time[i]));
       }
     std::cout << "  D0 = " << D0 << ", D / D0 at " << result.time.back()
