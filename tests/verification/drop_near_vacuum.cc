@@ -28,7 +28,8 @@ namespace
   struct RelaxationRate
   {
     double initial_deformation;
-    double rate; ///< [1/s]
+    double rate;  ///< [1/s]
+    double exact; ///< of DropRelaxation for the scene's material [1/s]
   };
 
   /// The drop of volume (4/3) pi R^3 with the height @p height.
@@ -85,8 +86,20 @@ namespace
     const auto statistics = Testing::run_scene(prm_text);
     Testing::check_volume_kept(statistics, 1e-3);
 
+    ParameterHandler prm;
+    Testing::parse(prm, prm_text);
+    Spheroid::MaterialParameters material;
+    material.parse_parameters(prm);
+    prm.enter_subsection("Physics");
+    const double surface_tension = prm.get_double("Surface tension");
+    prm.leave_subsection();
+    const double exact =
+      -Spheroid::Verification::DropRelaxation(material, R, surface_tension)
+         .exponents()
+         .back();
     return {Testing::drop_deformation(statistics).front(),
-            Testing::deformation_decay_rate(statistics)};
+            Testing::deformation_decay_rate(statistics),
+            exact};
   }
 } // namespace
 
@@ -100,16 +113,6 @@ main(int argc, char **argv)
   deallog.attach(logfile);
   deallog.depth_console(0);
 
-  Spheroid::MaterialParameters material;
-  material.youngs_modulus  = 3e5;
-  material.alpha           = 0;
-  material.relaxation_time = 1e-5;
-  material.beta            = 0.5;
-  const double exact =
-    -Spheroid::Verification::DropRelaxation(material, 100e-6, 1e-3)
-       .exponents()
-       .back();
-
   deallog << "Newtonian drop in near-vacuum, second mode" << std::endl;
   std::vector<RelaxationRate> runs;
   for (const double height : {220e-6, 210e-6, 205e-6})
@@ -117,7 +120,8 @@ main(int argc, char **argv)
       run_drop("drop-" + std::to_string(static_cast<int>(height * 1e6)),
                height));
   // The error is linear in D0: its least-squares line's value at D0 = 0.
-  double sx = 0, sy = 0, sxx = 0, sxy = 0;
+  double       sx = 0, sy = 0, sxx = 0, sxy = 0;
+  const double exact = runs.front().exact;
   std::cout << "  exact rate " << exact << " /s;";
   for (const RelaxationRate &run : runs)
     {
