@@ -234,12 +234,27 @@ namespace
   {
     setenv("OMPI_MCA_sharedfp", "^sm", /* overwrite = */ 0);
   }
+
+  /// A process started without mpirun is an MPI singleton, for which Open
+  /// MPI by default starts a helper daemon that would let it spawn or
+  /// connect to further processes.  The program never does either, and the
+  /// daemon's start is a sixth of a small scene's run (a fit repeats that
+  /// run).  Processes started by mpirun, and a user's own choice, are left
+  /// as they are; other MPI libraries ignore the variable.
+  void
+  start_singleton_without_daemon()
+  {
+    if (std::getenv("OMPI_COMM_WORLD_SIZE") == nullptr &&
+        std::getenv("PMIX_RANK") == nullptr)
+      setenv("OMPI_MCA_ess_singleton_isolated", "1", /* overwrite = */ 0);
+  }
 } // namespace
 
 int
 main(int argc, char **argv)
 {
   avoid_shared_memory_file_pointers();
+  start_singleton_without_daemon();
   dealii::Utilities::MPI::MPI_InitFinalize mpi(argc, argv, 1);
   const bool                               is_root =
     (dealii::Utilities::MPI::this_mpi_process(MPI_COMM_WORLD) == 0);

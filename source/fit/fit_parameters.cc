@@ -85,9 +85,8 @@ namespace Spheroid
         "automatic",
         Selection("automatic|finite differences"),
         "How the Jacobian is computed: automatic takes the model's exact "
-        "sensitivities where it has them (the solid with frictionless "
-        "plates: one forward run with one more back-substitution per "
-        "parameter and step) and central differences of forward runs "
+        "sensitivities where it has them (the solid: one forward run "
+        "with one more back-substitution per parameter and step) and central differences of forward runs "
         "elsewhere; finite differences always takes the latter.");
       prm.declare_entry(
         "Confidence intervals",

@@ -540,6 +540,18 @@ namespace Spheroid
       std::vector<Tensor<1, dim>> face_u_old(face_quadrature.size());
       const bool                  sticking =
         (context.contact.friction == Contact::Friction::sticking);
+      const unsigned int n_entries = old_solution_derivatives.size();
+      std::vector<std::vector<Tensor<1, dim>>> face_du_old(
+        n_entries, std::vector<Tensor<1, dim>>(face_quadrature.size()));
+      std::vector<Vector> du_old;
+      if (sticking)
+        for (const Vector &derivative : old_solution_derivatives)
+          {
+            du_old.emplace_back(locally_owned_dofs,
+                                locally_relevant_dofs,
+                                context.mpi_communicator);
+            du_old.back() = derivative;
+          }
 
       const std::vector<ViscoelasticState<3>> states =
         updated_states(solution, law, -1, 0);
@@ -566,6 +578,9 @@ namespace Spheroid
                                                                    face_u);
                   fe_face_values[displacement].get_function_values(old_solution,
                                                                    face_u_old);
+                  for (unsigned int k = 0; k < n_entries; ++k)
+                    fe_face_values[displacement].get_function_values(
+                      du_old[k], face_du_old[k]);
                   for (const unsigned int q :
                        fe_face_values.quadrature_point_indices())
                     {
@@ -574,8 +589,16 @@ namespace Spheroid
                       bool             in_contact = false;
                       for (const auto &plate : plates.plates)
                         in_contact |= plate.penetration(X + face_u[q]) > 0;
+                      point.anchor_derivatives.resize(n_entries);
                       if (in_contact && !point.has_anchor)
-                        point.anchor = X + face_u_old[q];
+                        {
+                          point.anchor = X + face_u_old[q];
+                          for (unsigned int k = 0; k < n_entries; ++k)
+                            point.anchor_derivatives[k] = face_du_old[k][q];
+                        }
+                      if (!in_contact)
+                        for (auto &derivative : point.anchor_derivatives)
+                          derivative = 0;
                       point.has_anchor = in_contact;
                     }
                 }

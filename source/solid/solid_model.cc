@@ -356,10 +356,10 @@ namespace Spheroid
 
     template <int dim>
     void
-    SolidModel<dim>::solve_linear_system()
+    SolidModel<dim>::solve_linear_system(const bool refactorise)
     {
       TimerOutput::Scope scope(context.timer, "linear solve");
-      direct_solver.solve(system_matrix, newton_update, system_rhs);
+      direct_solver.solve(system_matrix, newton_update, system_rhs, refactorise);
       constraints.distribute(newton_update);
       ++linear_iterations;
     }
@@ -418,6 +418,14 @@ namespace Spheroid
                 residual_now < 1e-5 * initial_residual);
       };
 
+      // The tangent's factors are used again while the last update, taken
+      // whole, reduced the residual tenfold: near the solution the tangent
+      // changes little within a step, and a back-substitution costs a small
+      // part of an assembly and a factorisation.  An update from old factors
+      // that does not reduce the residual is discarded and the iteration
+      // repeated with a fresh tangent.  Every step starts with a fresh
+      // tangent, so that a resumed run repeats the uninterrupted one.
+      bool reuse_factors = false;
       for (unsigned int iteration = 0;; ++iteration)
         {
           if (!std::isfinite(residual))
@@ -434,7 +442,7 @@ namespace Spheroid
               return status;
             }
 
-          solve_linear_system();
+          solve_linear_system(!reuse_factors);
           ++status.n_nonlinear_iterations;
 
           // Backtracking line search on the residual norm.  Trials assemble
@@ -451,16 +459,26 @@ namespace Spheroid
               assemble(false);
               trial_residual = measures.valid ? residual_norm() : HUGE_VAL;
               if (trial_residual < (1 - 1e-4 * step) * residual ||
-                  ls == parameters.max_line_search_steps)
+                  ls == parameters.max_line_search_steps || reuse_factors)
                 break;
               step *= 0.5;
             }
+          if (reuse_factors && !(trial_residual < (1 - 1e-4) * residual))
+            {
+              set_solution(base);
+              assemble(true);
+              reuse_factors = false;
+              history_line << " (fresh tangent)";
+              continue;
+            }
+          reuse_factors    = step == 1 && trial_residual < 0.1 * residual;
           residual         = trial_residual;
           last_update_size = step * displacement_update_size();
           history_line << " " << residual / initial_residual;
           if (step < 1)
             history_line << "(ls " << step << ")";
-          if (std::isfinite(residual) && !newton_converged(residual))
+          if (std::isfinite(residual) && !newton_converged(residual) &&
+              !reuse_factors)
             assemble(true);
         }
 
@@ -479,6 +497,7 @@ namespace Spheroid
       if (!sensitivity_entries.empty())
         compute_sensitivities();
       update_history();
+      old_solution_derivatives = solution_derivatives;
       older_solution         = old_solution;
       old_solution           = solution;
       previous_step_length   = step_length;

@@ -11,7 +11,10 @@
 // derivative follows the same way from the law's update,
 //   dh_new/dp = (H(u + eps du/dp, h + eps dh/dp, p + eps) - H(u, h, p)) / eps,
 // and so do the force (which also depends on E0 through the plates'
-// penalty) and the height.  Each entry costs two residual assemblies and
+// penalty) and the height.  With sticking plates the history also holds
+// the anchors (where each surface point touched) and, for a point that
+// touches in this step, the accepted displacement it anchors at; both move
+// with their derivatives.  Each entry costs two residual assemblies and
 // one back-substitution a step, against two whole forward runs for a
 // central difference.
 
@@ -70,7 +73,7 @@ namespace Spheroid
     bool
     SolidModel<dim>::provides_sensitivities() const
     {
-      return context.contact.friction == Contact::Friction::frictionless;
+      return true;
     }
 
 
@@ -80,9 +83,6 @@ namespace Spheroid
     SolidModel<dim>::enable_sensitivities(
       const std::vector<std::string> &entries)
     {
-      AssertThrow(provides_sensitivities(),
-                  ExcMessage("The solid's sensitivities need frictionless "
-                             "plates (Contact/Friction = frictionless)."));
       MaterialParameters probe = context.material;
       for (const std::string &entry : entries)
         entry_value(probe, entry);
@@ -90,6 +90,8 @@ namespace Spheroid
       force_derivatives.assign(entries.size(), 0.);
       height_derivatives.assign(entries.size(), 0.);
       state_derivatives.clear();
+      solution_derivatives.clear();
+      old_solution_derivatives.clear();
     }
 
 
@@ -137,6 +139,26 @@ namespace Spheroid
       std::vector<ViscoelasticState<3>> stored;
       for (const auto &point : points)
         stored.push_back(point->state);
+      if (old_solution_derivatives.empty())
+        {
+          Vector zero(locally_owned_dofs, context.mpi_communicator);
+          old_solution_derivatives.assign(n_entries, zero);
+          solution_derivatives.assign(n_entries, zero);
+        }
+
+      // The sticking plates' history: the anchors of the surface points
+      // that have one.
+      std::vector<std::shared_ptr<SurfacePointHistory<dim>>> anchored;
+      if (context.contact.friction == Contact::Friction::sticking)
+        for (const auto &cell : dof_handler.active_cell_iterators())
+          if (cell->is_locally_owned() && cell->at_boundary())
+            for (const auto &point : surface_history.get_data(cell))
+              if (point->has_anchor)
+                anchored.push_back(point);
+      std::vector<Point<dim>> stored_anchors;
+      for (const auto &point : anchored)
+        stored_anchors.push_back(point->anchor);
+      const Vector stored_old_solution = old_solution;
 
       const Vector             converged    = solution_owned;
       const double             base_penalty = normal_penalty;
@@ -170,6 +192,17 @@ namespace Spheroid
           for (unsigned int i = 0; i < points.size(); ++i)
             points[i]->state =
               add_scaled(stored[i], eps, state_derivatives[i][k]);
+          for (unsigned int i = 0; i < anchored.size(); ++i)
+            if (k < anchored[i]->anchor_derivatives.size())
+              anchored[i]->anchor =
+                stored_anchors[i] + eps * anchored[i]->anchor_derivatives[k];
+          if (context.contact.friction == Contact::Friction::sticking)
+            {
+              Vector moved_old(locally_owned_dofs, context.mpi_communicator);
+              moved_old = stored_old_solution;
+              moved_old.add(eps, old_solution_derivatives[k]);
+              old_solution = moved_old;
+            }
           law            = step_law;
           normal_penalty = penalty;
           assemble(false);
@@ -177,11 +210,15 @@ namespace Spheroid
           normal_penalty = base_penalty;
           for (unsigned int i = 0; i < points.size(); ++i)
             points[i]->state = stored[i];
+          for (unsigned int i = 0; i < anchored.size(); ++i)
+            anchored[i]->anchor = stored_anchors[i];
+          old_solution = stored_old_solution;
           system_rhs -= base_rhs;
           system_rhs /= eps;
 
           direct_solver.solve(system_matrix, newton_update, system_rhs, false);
           constraints.distribute(newton_update);
+          solution_derivatives[k] = newton_update;
 
           // The force is piecewise linear in u, so it is differentiated
           // along du/dp with a step that moves the surface by a thousandth

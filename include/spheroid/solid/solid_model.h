@@ -51,6 +51,9 @@ namespace Spheroid
     {
       dealii::Point<dim> anchor;
       bool               has_anchor = false;
+      /// The anchor's derivatives with respect to the differentiated
+      /// Material entries, one per entry (empty without sensitivities).
+      std::vector<dealii::Tensor<1, dim>> anchor_derivatives;
     };
 
     /// History of one quadrature point; CellDataStorage needs a class.  The
@@ -112,8 +115,8 @@ namespace Spheroid
       void
       resume(const std::string &rank_state) override;
 
-      /// Direct differentiation (solid_sensitivity.cc), with frictionless
-      /// plates: sticking anchors would need derivatives of their own.
+      /// Direct differentiation (solid_sensitivity.cc), with either
+      /// friction: sticking anchors carry derivatives of their own.
       bool
       provides_sensitivities() const override;
       void
@@ -168,8 +171,10 @@ namespace Spheroid
       /// Largest displacement entry of the Newton update [m].
       double
       displacement_update_size() const;
+      /// The Newton update for the residual in system_rhs; with
+      /// @p refactorise = false the last tangent's factors are used again.
       void
-      solve_linear_system();
+      solve_linear_system(const bool refactorise);
       void
       set_solution(const Vector &owned);
       double
@@ -258,6 +263,11 @@ namespace Spheroid
       std::vector<double>                            force_derivatives;
       std::vector<double>                            height_derivatives;
       std::vector<std::vector<ViscoelasticState<3>>> state_derivatives;
+      /// The derivatives of the solution at the state last solved and at
+      /// the last accepted one (owned), one per entry: with sticking
+      /// plates a point that touches takes its anchor from the accepted
+      /// state.
+      std::vector<Vector> solution_derivatives, old_solution_derivatives;
       /// The cell size that the plates' penalty is scaled by [m].
       double penalty_cell_size = 0;
     };
