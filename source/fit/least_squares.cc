@@ -7,6 +7,7 @@
 #include <ceres/manifold.h>
 
 #include <cmath>
+#include <deque>
 #include <iomanip>
 #include <limits>
 #include <sstream>
@@ -21,8 +22,8 @@ namespace Spheroid
       /**
        * The residuals as a Ceres cost of one parameter block, the
        * parameters scaled (y = x / scale) so that the trust region and the
-       * difference steps see numbers of order one.  The last Jacobian is
-       * kept: Ceres asks for it again at the optimum for the covariance.
+       * difference steps see numbers of order one.  The last evaluations
+       * are kept (remembered()).
        */
       class CurveCost : public ceres::CostFunction
       {
@@ -49,21 +50,19 @@ namespace Spheroid
           const unsigned int  n = problem.n_residuals;
           std::vector<double> y(parameters[0], parameters[0] + p);
           const bool          want_jacobian = jacobians && jacobians[0];
-          // Ceres evaluates a trial point's residuals, then, once it has
-          // accepted the point, its Jacobian: the cache answers the second
-          // call, or the base point of its differences.
-          const bool known = (y == cached_point);
-          if (known && (!want_jacobian || cached_has_jacobian))
-            {
-              std::copy(cached_residuals.begin(),
-                        cached_residuals.end(),
-                        residuals);
-              if (want_jacobian)
-                std::copy(cached_jacobian.begin(),
-                          cached_jacobian.end(),
-                          jacobians[0]);
-              return true;
-            }
+          const auto          answer        = [&](const Evaluation &known) {
+            std::copy(known.residuals.begin(),
+                      known.residuals.end(),
+                      residuals);
+            if (want_jacobian)
+              std::copy(known.jacobian.begin(),
+                        known.jacobian.end(),
+                        jacobians[0]);
+            return true;
+          };
+          Evaluation *known = remembered(y);
+          if (known && (!want_jacobian || known->has_jacobian))
+            return answer(*known);
 
           if (problem.evaluate_with_jacobian)
             {
@@ -75,21 +74,16 @@ namespace Spheroid
               if (!problem.evaluate_with_jacobian(physical(y), r, jacobian) ||
                   r.size() != n)
                 return false;
-              cached_point = y;
-              cached_residuals.assign(r.begin(), r.end());
-              cached_jacobian.resize(n * p);
+              Evaluation &point = remember(y);
+              point.residuals   = r;
+              point.jacobian.resize(n * p);
               for (unsigned int i = 0; i < n; ++i)
                 for (unsigned int k = 0; k < p; ++k)
-                  cached_jacobian[i * p + k] =
+                  point.jacobian[i * p + k] =
                     (static_cast<int>(k) == held ? 0 :
                                                    jacobian[k][i] * scale[k]);
-              cached_has_jacobian = true;
-              std::copy(r.begin(), r.end(), residuals);
-              if (want_jacobian)
-                std::copy(cached_jacobian.begin(),
-                          cached_jacobian.end(),
-                          jacobians[0]);
-              return true;
+              point.has_jacobian = true;
+              return answer(point);
             }
 
           // The batch: the point unless its residuals are known, then for
@@ -126,40 +120,33 @@ namespace Spheroid
             {
               if (results[0].size() != n)
                 return false;
-              cached_point = y;
-              cached_residuals.assign(results[0].begin(), results[0].end());
-              cached_has_jacobian = false;
+              known               = &remember(y);
+              known->residuals    = results[0];
+              known->has_jacobian = false;
             }
-          std::copy(cached_residuals.begin(),
-                    cached_residuals.end(),
-                    residuals);
+          const std::vector<double> &base = known->residuals;
           if (!want_jacobian)
-            return true;
+            return answer(*known);
 
-          double *J = jacobians[0];
+          std::vector<double> J(n * p);
           for (unsigned int k = 0; k < p; ++k)
             {
               if (static_cast<int>(k) == held)
-                {
-                  for (unsigned int i = 0; i < n; ++i)
-                    J[i * p + k] = 0;
-                  continue;
-                }
+                continue;
               const bool up   = above[k] >= 0 && results[above[k]].size() == n;
               const bool down = below[k] >= 0 && results[below[k]].size() == n;
               if (!up && !down)
                 return false;
-              const std::vector<double> &plus =
-                up ? results[above[k]] : cached_residuals;
+              const std::vector<double> &plus = up ? results[above[k]] : base;
               const std::vector<double> &minus =
-                down ? results[below[k]] : cached_residuals;
+                down ? results[below[k]] : base;
               const double width = (up ? step[k] : 0) + (down ? step[k] : 0);
               for (unsigned int i = 0; i < n; ++i)
                 J[i * p + k] = (plus[i] - minus[i]) / width;
             }
-          cached_jacobian.assign(J, J + n * p);
-          cached_has_jacobian = true;
-          return true;
+          known->jacobian     = std::move(J);
+          known->has_jacobian = true;
+          return answer(*known);
         }
 
         std::vector<double>
@@ -183,9 +170,38 @@ namespace Spheroid
         const std::vector<double>  scale;
         const int                  held;
 
-        mutable std::vector<double> cached_point, cached_residuals,
-          cached_jacobian;
-        mutable bool cached_has_jacobian = false;
+        /// A point's residuals and, once computed, its Jacobian.
+        struct Evaluation
+        {
+          std::vector<double> point, residuals, jacobian;
+          bool                has_jacobian = false;
+        };
+
+        /// The evaluation of @p y if it is remembered, else nullptr.
+        Evaluation *
+        remembered(const std::vector<double> &y) const
+        {
+          for (Evaluation &evaluation : cache)
+            if (evaluation.point == y)
+              return &evaluation;
+          return nullptr;
+        }
+
+        /// A new evaluation of @p y, the oldest one forgotten.
+        Evaluation &
+        remember(const std::vector<double> &y) const
+        {
+          cache.push_front(Evaluation());
+          if (cache.size() > 2)
+            cache.pop_back();
+          cache.front().point = y;
+          return cache.front();
+        }
+
+        /// The last two points evaluated: Ceres asks again for the trial
+        /// point it has just evaluated, and the covariance asks for the
+        /// optimum after the last trial point, which was rejected.
+        mutable std::deque<Evaluation> cache;
       };
 
 

@@ -359,7 +359,10 @@ namespace Spheroid
     SolidModel<dim>::solve_linear_system(const bool refactorise)
     {
       TimerOutput::Scope scope(context.timer, "linear solve");
-      direct_solver.solve(system_matrix, newton_update, system_rhs, refactorise);
+      direct_solver.solve(system_matrix,
+                          newton_update,
+                          system_rhs,
+                          refactorise);
       constraints.distribute(newton_update);
       ++linear_iterations;
     }
@@ -498,10 +501,10 @@ namespace Spheroid
         compute_sensitivities();
       update_history();
       old_solution_derivatives = solution_derivatives;
-      older_solution         = old_solution;
-      old_solution           = solution;
-      previous_step_length   = step_length;
-      previous_approach_rate = step_approach_rate;
+      older_solution           = old_solution;
+      old_solution             = solution;
+      previous_step_length     = step_length;
+      previous_approach_rate   = step_approach_rate;
     }
 
 
