@@ -38,6 +38,10 @@ namespace Spheroid
     void
     SolidModel<dim>::attach_checkpoint_data()
     {
+      // A resumed run has no factors: the uninterrupted one forgets its
+      // own, so that both take the same iterations from here on.
+      factors_carry_over = false;
+
       // The accepted state: the current iterate equals old_solution.
       solution_transfer =
         std::make_unique<parallel::distributed::SolutionTransfer<dim, Vector>>(
@@ -103,6 +107,7 @@ namespace Spheroid
     SolidModel<dim>::resume(const std::string &rank_state)
     {
       setup_system();
+      factors_carry_over = false;
 
       // The same order as in attach_checkpoint_data().
       Vector old_owned(locally_owned_dofs, context.mpi_communicator);

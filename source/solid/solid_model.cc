@@ -400,7 +400,17 @@ namespace Spheroid
       std::ostringstream history_line;
       history_line << std::scientific << std::setprecision(1);
 
-      assemble(true);
+      // The tangent's factors are used again while the last update, taken
+      // whole, reduced the residual tenfold: near the solution the tangent
+      // changes little, within a step and from one step to the next, and a
+      // back-substitution costs a small part of an assembly and a
+      // factorisation.  An update from old factors that does not reduce
+      // the residual is discarded and the iteration repeated with a fresh
+      // tangent.  The factors a step starts from are those the last
+      // accepted step ended with, unless a checkpoint was written since, so
+      // that a resumed run repeats the uninterrupted one.
+      bool reuse_factors = factors_carry_over;
+      assemble(!reuse_factors);
       double       residual = measures.valid ? residual_norm() : HUGE_VAL;
       const double initial_residual = residual;
       double       last_update_size = HUGE_VAL;
@@ -421,14 +431,6 @@ namespace Spheroid
                 residual_now < 1e-5 * initial_residual);
       };
 
-      // The tangent's factors are used again while the last update, taken
-      // whole, reduced the residual tenfold: near the solution the tangent
-      // changes little within a step, and a back-substitution costs a small
-      // part of an assembly and a factorisation.  An update from old factors
-      // that does not reduce the residual is discarded and the iteration
-      // repeated with a fresh tangent.  Every step starts with a fresh
-      // tangent, so that a resumed run repeats the uninterrupted one.
-      bool reuse_factors = false;
       for (unsigned int iteration = 0;; ++iteration)
         {
           if (!std::isfinite(residual))
@@ -499,6 +501,7 @@ namespace Spheroid
     {
       if (!sensitivity_entries.empty())
         compute_sensitivities();
+      factors_carry_over = true;
       update_history();
       old_solution_derivatives = solution_derivatives;
       older_solution           = old_solution;
@@ -516,6 +519,7 @@ namespace Spheroid
       Vector old(locally_owned_dofs, context.mpi_communicator);
       old = old_solution;
       set_solution(old);
+      factors_carry_over = false;
     }
 
 

@@ -244,6 +244,10 @@ namespace Spheroid
       double             force_scale;             ///< G0 R^(dim-1) [N, 2D: N/m]
       double             pressure_residual_scale; ///< G0 / R [Pa/m]
       unsigned int       linear_iterations = 0;
+      /// The direct solver's factors may start the next step's Newton
+      /// iteration: false before the first step, after a rejected step and
+      /// after a checkpoint (written or read), where every run refactorises.
+      bool factors_carry_over = false;
 
       /// The transfers of a checkpoint being written (solid_checkpoint.cc).
       std::unique_ptr<
