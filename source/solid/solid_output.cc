@@ -36,6 +36,44 @@ namespace Spheroid
 
 
     template <int dim>
+    double
+    SolidModel<dim>::height_rate(const Vector &displacement_rate) const
+    {
+      // The height is an extent of the nodes: its directional derivative
+      // is the largest rate among the highest nodes less the smallest among
+      // the lowest (a difference quotient of the extent would resolve a
+      // rate that nearly vanishes, as a held height's, only to the
+      // positions' round-off).
+      double lowest  = std::numeric_limits<double>::max();
+      double highest = -std::numeric_limits<double>::max();
+      for (const auto &[dof, z] : vertical_dofs)
+        {
+          const double current = z + solution_owned[dof];
+          lowest               = std::min(lowest, current);
+          highest              = std::max(highest, current);
+        }
+      const MPI_Comm comm = context.mpi_communicator;
+      lowest              = Utilities::MPI::min(lowest, comm);
+      highest             = Utilities::MPI::max(highest, comm);
+      double lowest_rate  = std::numeric_limits<double>::max();
+      double highest_rate = -std::numeric_limits<double>::max();
+      for (const auto &[dof, z] : vertical_dofs)
+        {
+          const double current = z + solution_owned[dof];
+          if (current == lowest)
+            lowest_rate = std::min(lowest_rate, displacement_rate[dof]);
+          if (current == highest)
+            highest_rate = std::max(highest_rate, displacement_rate[dof]);
+        }
+      lowest_rate  = Utilities::MPI::min(lowest_rate, comm);
+      highest_rate = Utilities::MPI::max(highest_rate, comm);
+      return context.geometry.height_from_extent(lowest_rate, highest_rate) -
+             context.geometry.height_from_extent(0, 0);
+    }
+
+
+
+    template <int dim>
     void
     SolidModel<dim>::add_statistics(IO::StatisticsTable &statistics)
     {

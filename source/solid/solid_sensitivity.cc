@@ -168,7 +168,6 @@ namespace Spheroid
       assemble(true);
       const StateMeasures base_measures = measures;
       const Vector        base_rhs      = system_rhs;
-      const double        base_height   = current_height();
       direct_solver.solve(system_matrix, newton_update, system_rhs, true);
       const std::vector<ViscoelasticState<3>> base_states =
         updated_states(solution, base_law, -1, 0);
@@ -226,13 +225,14 @@ namespace Spheroid
           // positions, below a change of the contact set.  At fixed u it is
           // proportional to the penalty.  The height, the extent of the
           // nodes, changes its extreme node between contact nodes that lie
-          // within a penetration of each other, so it takes the step eps.
+          // within a penetration of each other, so it takes the rate of the
+          // extreme nodes themselves (height_rate()).
           const double update_size = displacement_update_size();
           Vector       moved       = converged;
           force_derivatives[k]     = base_measures.plate_forces.upper *
                                  (penalty - base_penalty) /
                                  (eps * base_penalty);
-          height_derivatives[k] = 0;
+          height_derivatives[k] = height_rate(newton_update);
           if (update_size > 0)
             {
               const double step = 1e-3 *
@@ -246,8 +246,6 @@ namespace Spheroid
                 step;
               moved = converged;
               moved.add(eps, newton_update);
-              set_solution(moved);
-              height_derivatives[k] = (current_height() - base_height) / eps;
             }
           force_derivatives[k] *= context.geometry.force_factor();
           set_solution(moved);

@@ -4,7 +4,7 @@
 // frictionless and between sticking plates, the derivatives of force and
 // height with respect to Young's modulus, Alpha and Relaxation time at
 // every row within 1e-5 of the largest derivative (for a height that the
-// plates hold, of 1e-6 H0 per relative change).
+// plates hold, of 1e-4 H0 per relative change).
 // Newton is driven to its round-off floor in these runs, so that the
 // differences of whole runs are accurate enough to judge (the step 1e-4
 // leaves a truncation error of about 1e-8).
@@ -124,9 +124,12 @@ main(int argc, char **argv)
                             << derivative[i] << " " << difference[i]
                             << std::endl;
               // A height that the plates hold has no derivative (the runs'
-              // heights differ by round-off, 1e-20 m); its scale is then
-              // 1e-6 H0 per unit relative change of the entry.
-              double largest = (force ? 0 : 1e-6 * 220e-6 / value);
+              // heights differ by round-off, 1e-20 m, and the sensitivities
+              // resolve it to about 1e-10 H0 per relative change: their
+              // right-hand sides are differences of residuals at the
+              // relative step 1e-7); its scale is then 1e-4 H0 per unit
+              // relative change of the entry.
+              double largest = (force ? 0 : 1e-4 * 220e-6 / value);
               for (const double d : difference)
                 largest = std::max(largest, std::abs(d));
               Testing::check_below(

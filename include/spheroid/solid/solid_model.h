@@ -179,6 +179,10 @@ namespace Spheroid
       set_solution(const Vector &owned);
       double
       current_height() const;
+      /// The derivative of current_height() along @p displacement_rate (an
+      /// owned vector).
+      double
+      height_rate(const Vector &displacement_rate) const;
       // Sensitivities (solid_sensitivity.cc)
       /// At the converged state of the step being accepted, before the
       /// history moves on: the derivatives of the solution, of force and
