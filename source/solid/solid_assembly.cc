@@ -456,6 +456,8 @@ namespace Spheroid
       measures.contact_area = Utilities::MPI::sum(measures.contact_area, comm);
       measures.max_penetration =
         Utilities::MPI::max(measures.max_penetration, comm);
+      if (with_matrix)
+        tangent_contact_area = measures.contact_area;
     }
 
 

@@ -410,7 +410,10 @@ namespace Spheroid
       // accepted step ended with, unless a checkpoint was written since, so
       // that a resumed run repeats the uninterrupted one.
       bool reuse_factors = factors_carry_over;
-      assemble(!reuse_factors);
+      assemble(false);
+      reuse_factors &= (measures.contact_area == tangent_contact_area);
+      if (!reuse_factors)
+        assemble(true);
       double       residual = measures.valid ? residual_norm() : HUGE_VAL;
       const double initial_residual = residual;
       double       last_update_size = HUGE_VAL;
@@ -431,7 +434,11 @@ namespace Spheroid
                 residual_now < 1e-5 * initial_residual);
       };
 
-      for (unsigned int iteration = 0;; ++iteration)
+      // The limit counts the iterations with a fresh tangent: one on kept
+      // factors has reduced the residual tenfold at each iteration before
+      // it, so their runs are short.
+      unsigned int fresh_iterations = 0;
+      for (;;)
         {
           if (!std::isfinite(residual))
             {
@@ -440,10 +447,13 @@ namespace Spheroid
             }
           if (newton_converged(residual))
             break;
-          if (iteration == parameters.max_newton_iterations)
+          if (!reuse_factors &&
+              fresh_iterations++ == parameters.max_newton_iterations)
             {
-              status.summary = "no convergence in " +
-                               std::to_string(iteration) + " iterations";
+              status.summary =
+                "no convergence in " +
+                std::to_string(parameters.max_newton_iterations) +
+                " iterations";
               return status;
             }
 
@@ -468,7 +478,7 @@ namespace Spheroid
                 break;
               step *= 0.5;
             }
-          if (reuse_factors && !(trial_residual < (1 - 1e-4) * residual))
+          if (reuse_factors && !(trial_residual < 0.1 * residual))
             {
               set_solution(base);
               assemble(true);
@@ -476,7 +486,8 @@ namespace Spheroid
               history_line << " (fresh tangent)";
               continue;
             }
-          reuse_factors    = step == 1 && trial_residual < 0.1 * residual;
+          reuse_factors = step == 1 && trial_residual < 0.1 * residual &&
+                          measures.contact_area == tangent_contact_area;
           residual         = trial_residual;
           last_update_size = step * displacement_update_size();
           history_line << " " << residual / initial_residual;

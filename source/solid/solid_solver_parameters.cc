@@ -31,8 +31,10 @@ namespace Spheroid
       prm.declare_entry("Maximum Newton iterations",
                         "15",
                         Patterns::Integer(1, 200),
-                        "Newton iterations before a step counts as failed and "
-                        "is cut.");
+                        "Newton iterations with a fresh tangent before a step "
+                        "counts as failed and is cut (those on kept factors, "
+                        "each reducing the residual tenfold, are not "
+                        "counted).");
       prm.declare_entry("Line search steps",
                         "5",
                         Patterns::Integer(0, 30),

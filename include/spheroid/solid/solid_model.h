@@ -252,6 +252,9 @@ namespace Spheroid
       /// iteration: false before the first step, after a rejected step and
       /// after a checkpoint (written or read), where every run refactorises.
       bool factors_carry_over = false;
+      /// The contact area of the last tangent assembled: its factors are
+      /// kept only while the plates touch the same surface points.
+      double tangent_contact_area = -1;
 
       /// The transfers of a checkpoint being written (solid_checkpoint.cc).
       std::unique_ptr<
