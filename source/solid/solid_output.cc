@@ -17,8 +17,8 @@ namespace Spheroid
     using namespace dealii;
 
     template <int dim>
-    double
-    SolidModel<dim>::current_height() const
+    std::pair<double, double>
+    SolidModel<dim>::vertical_extent() const
     {
       double lowest  = std::numeric_limits<double>::max();
       double highest = -std::numeric_limits<double>::max();
@@ -28,8 +28,17 @@ namespace Spheroid
           lowest               = std::min(lowest, current);
           highest              = std::max(highest, current);
         }
-      lowest  = Utilities::MPI::min(lowest, context.mpi_communicator);
-      highest = Utilities::MPI::max(highest, context.mpi_communicator);
+      return {Utilities::MPI::min(lowest, context.mpi_communicator),
+              Utilities::MPI::max(highest, context.mpi_communicator)};
+    }
+
+
+
+    template <int dim>
+    double
+    SolidModel<dim>::current_height() const
+    {
+      const auto [lowest, highest] = vertical_extent();
       return context.geometry.height_from_extent(lowest, highest);
     }
 
@@ -44,19 +53,10 @@ namespace Spheroid
       // the lowest (a difference quotient of the extent would resolve a
       // rate that nearly vanishes, as a held height's, only to the
       // positions' round-off).
-      double lowest  = std::numeric_limits<double>::max();
-      double highest = -std::numeric_limits<double>::max();
-      for (const auto &[dof, z] : vertical_dofs)
-        {
-          const double current = z + solution_owned[dof];
-          lowest               = std::min(lowest, current);
-          highest              = std::max(highest, current);
-        }
-      const MPI_Comm comm = context.mpi_communicator;
-      lowest              = Utilities::MPI::min(lowest, comm);
-      highest             = Utilities::MPI::max(highest, comm);
-      double lowest_rate  = std::numeric_limits<double>::max();
-      double highest_rate = -std::numeric_limits<double>::max();
+      const auto [lowest, highest] = vertical_extent();
+      const MPI_Comm comm          = context.mpi_communicator;
+      double         lowest_rate   = std::numeric_limits<double>::max();
+      double         highest_rate  = -std::numeric_limits<double>::max();
       for (const auto &[dof, z] : vertical_dofs)
         {
           const double current = z + solution_owned[dof];

@@ -21,6 +21,7 @@
 
 #include <memory>
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace Spheroid
@@ -177,6 +178,9 @@ namespace Spheroid
       solve_linear_system(const bool refactorise);
       void
       set_solution(const Vector &owned);
+      /// The lowest and the highest current height of the nodes [m].
+      std::pair<double, double>
+      vertical_extent() const;
       double
       current_height() const;
       /// The derivative of current_height() along @p displacement_rate (an
