@@ -401,17 +401,21 @@ namespace Spheroid
       history_line << std::scientific << std::setprecision(1);
 
       // The tangent's factors are used again while the last update, taken
-      // whole, reduced the residual tenfold: near the solution the tangent
-      // changes little, within a step and from one step to the next, and a
+      // whole, reduced the residual tenfold and the plates touch the
+      // tangent's surface points: near the solution the tangent changes
+      // little, within a step and from one step to the next, and a
       // back-substitution costs a small part of an assembly and a
-      // factorisation.  An update from old factors that does not reduce
-      // the residual is discarded and the iteration repeated with a fresh
-      // tangent.  The factors a step starts from are those the last
-      // accepted step ended with, unless a checkpoint was written since, so
-      // that a resumed run repeats the uninterrupted one.
+      // factorisation.  An update from kept factors that does not reduce
+      // the residual tenfold is discarded and the iteration repeated with a
+      // fresh tangent.  A step starts from the factors the last accepted
+      // step ended with, unless a checkpoint was written since, so that a
+      // resumed run repeats the uninterrupted one.
       bool reuse_factors = factors_carry_over;
-      assemble(false);
-      reuse_factors &= (measures.contact_area == tangent_contact_area);
+      if (reuse_factors)
+        {
+          assemble(false);
+          reuse_factors = (measures.contact_area == tangent_contact_area);
+        }
       if (!reuse_factors)
         assemble(true);
       double       residual = measures.valid ? residual_norm() : HUGE_VAL;
